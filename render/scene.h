@@ -1,0 +1,174 @@
+/* scene.h — the render graph: the immutable scene the evaluator builds and every tracer thread reads. */
+#ifndef PRT_SCENE_H
+#define PRT_SCENE_H
+
+#include <stdint.h>
+#include "lexer/source.h"
+#include "render/vec.h"
+#include "render/xform.h"
+
+/* Colours are 5 floats: red, green, blue, filter, transmit (POV's rgbft). */
+typedef struct RgColor { double r, g, b, f, t; } RgColor;
+
+/* ---- materials ------------------------------------------------------------------------ */
+
+typedef enum RgPigmentKind {
+    RG_PIG_SOLID,       /* colour */
+    RG_PIG_PATTERN      /* a pattern with a colour map / pigment map: textures issue */
+} RgPigmentKind;
+
+typedef struct RgPigment {
+    RgPigmentKind kind;
+    RgColor color;          /* RG_PIG_SOLID */
+    Xform *xf;              /* pattern space -> world, or NULL (identity) */
+    void *pattern;          /* pattern data, owned by render/pattern*.c (textures issue) */
+} RgPigment;
+
+typedef struct RgNormal {    /* perturbation: textures issue; the foundation keeps it NULL */
+    int kind;
+    double amount;
+    Xform *xf;
+    void *pattern;
+} RgNormal;
+
+/* POV-Ray 3.7 finish; defaults are POV's (see eval's finish builder). */
+typedef struct RgFinish {
+    RgColor ambient;            /* rgb used; default 0.1 */
+    RgColor emission;           /* default 0 */
+    double diffuse, diffuse_back; /* 0.6, 0 */
+    int diffuse_albedo;         /* `diffuse albedo` given */
+    double brilliance;          /* 1 */
+    double crand;               /* 0 */
+    double phong, phong_size;   /* 0, 40 */
+    int phong_albedo;
+    double specular, roughness; /* 0, 0.05 */
+    int specular_albedo;
+    double metallic;            /* 0 (1 when `metallic` given alone) */
+    RgColor reflection_min;     /* reflection { min max }: default 0 */
+    RgColor reflection_max;
+    double reflection_falloff;  /* 1 */
+    double reflection_exponent; /* 1 */
+    int reflection_fresnel;     /* `fresnel` inside reflection {} */
+    double reflection_metallic; /* `metallic` inside reflection {} (0 = off) */
+    int conserve_energy;
+    double irid_amount, irid_thickness, irid_turbulence; /* parsed; iridescence later */
+} RgFinish;
+
+typedef struct RgTexture RgTexture;
+struct RgTexture {
+    RgPigment *pigment;     /* never NULL once built (default: black) */
+    RgNormal *normal;       /* NULL: no perturbation */
+    RgFinish *finish;       /* never NULL once built */
+    RgTexture *next_layer;  /* layered textures: the layer below this one, or NULL */
+};
+
+typedef struct RgInterior {
+    double ior;             /* 1: no refraction */
+    double caustics, dispersion, dispersion_samples; /* parsed; T2 */
+    double fade_distance;   /* 0: off */
+    double fade_power;      /* POV default 0 -> treated as 2 when fade_distance is set? see eval */
+    RgColor fade_color;     /* default black */
+} RgInterior;
+
+/* ---- objects ------------------------------------------------------------------------- */
+
+typedef enum RgKind {
+    RG_SPHERE, RG_BOX, RG_PLANE, RG_CYLINDER, RG_CONE, RG_DISC, RG_QUADRIC, RG_TORUS,
+    RG_UNION, RG_MERGE, RG_INTERSECTION, RG_DIFFERENCE,
+    RG__KIND_COUNT
+} RgKind;
+
+enum {
+    RG_NO_SHADOW    = 1u << 0,
+    RG_HOLLOW       = 1u << 1,
+    RG_INVERSE      = 1u << 2,   /* inside and outside swapped */
+    RG_OPEN         = 1u << 3,   /* cylinder/cone without caps */
+    RG_NO_IMAGE     = 1u << 4,
+    RG_NO_REFLECTION = 1u << 5,
+    RG_DOUBLE_ILLUMINATE = 1u << 6,
+    RG_STURM        = 1u << 7,
+    RG_HOLLOW_SET   = 1u << 8    /* hollow was given explicitly (on or off) */
+};
+
+typedef struct RgObject RgObject;
+struct RgObject {
+    RgKind kind;
+    unsigned flags;
+    Xform *xf;              /* object space -> world (for CSG: -> parent space); NULL = identity */
+    RgTexture *tex;         /* NULL only for CSG nodes whose children all carry their own */
+    RgTexture *interior_tex;
+    RgInterior *interior;   /* NULL: ior 1, no fade */
+    RgObject **kids;        /* CSG children (for RG_DIFFERENCE: kids[0] minus the rest) */
+    int nkids;
+    RgObject **clip;        /* clipped_by objects (intersection of all), or NULL */
+    int nclip;
+    RgObject **bound;       /* bounded_by objects, or NULL */
+    int nbound;
+    Span span;              /* the block that made it, for messages and signatures */
+    union {
+        struct { V3 center; double radius; } sphere;
+        struct { V3 lo, hi; } box;
+        struct { V3 normal; double dist; } plane;           /* normal . p = dist */
+        struct { V3 base, cap; double base_r, cap_r; } cone; /* cylinder: base_r == cap_r */
+        struct { V3 center, normal; double radius, hole; } disc;
+        /* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }:
+         * A x2 + B y2 + C z2 + D xy + E xz + F yz + G x + H y + I z + J = 0 */
+        struct { double a, b, c, d, e, f, g, h, i, j; } quadric;
+        struct { double major, minor; } torus;               /* in the y = 0 plane */
+    } u;
+};
+
+/* ---- lights and camera ------------------------------------------------------------------ */
+
+typedef enum RgLightKind { RG_LIGHT_POINT, RG_LIGHT_SPOT, RG_LIGHT_PARALLEL } RgLightKind;
+
+typedef struct RgLight {
+    RgLightKind kind;
+    V3 pos;
+    RgColor color;
+    V3 point_at;            /* spot and parallel */
+    double radius, falloff, tightness;  /* degrees as written; spot defaults 30, 45, 0 */
+    int shadowless;
+    double fade_distance, fade_power;   /* 0: off */
+    int media_interaction, media_attenuation;
+    Span span;
+} RgLight;
+
+typedef enum RgCameraKind { RG_CAM_PERSPECTIVE, RG_CAM_ORTHOGRAPHIC } RgCameraKind;
+
+/* Fully resolved by the evaluator (look_at, sky, angle, right/up handedness already applied):
+ * the primary ray through image coordinates (sx, sy) in [-0.5, 0.5] (sx to the right, sy up)
+ * is, for perspective, origin = location, dir = direction + sx*right + sy*up; for orthographic,
+ * origin = location + sx*right + sy*up, dir = direction. */
+typedef struct RgCamera {
+    RgCameraKind kind;
+    V3 location, direction, right, up;
+} RgCamera;
+
+/* ---- the scene ------------------------------------------------------------------------- */
+
+typedef struct RgGlobals {
+    int max_trace_level;        /* 5 */
+    double adc_bailout;         /* 1/255 */
+    RgColor ambient_light;      /* 1,1,1 */
+    double assumed_gamma;       /* 0 when not given */
+    int assumed_gamma_set;
+    double version;             /* #version in force at the end of parsing (3.7 default) */
+    double max_intersections;   /* parsed, unused */
+    int number_of_waves;
+    int noise_generator;        /* 2 */
+} RgGlobals;
+
+typedef struct RgScene {
+    RgCamera camera;
+    RgLight *lights;
+    int nlights;
+    RgObject **objects;         /* top-level objects placed in the scene, in source order */
+    int nobjects;
+    RgColor background;         /* default black, transmit 1? see eval */
+    int background_set;
+    RgGlobals globals;
+    void *arena;                /* owner of everything above (freed with the scene) */
+} RgScene;
+
+#endif
