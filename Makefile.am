@@ -25,5 +25,6 @@ include eval/core.am
 include eval/build.am
 include render/geom.am
 include render/trace.am
+include render/pattern.am
 include cli/cli.am
 include tests/tests.am

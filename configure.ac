@@ -1,6 +1,6 @@
 dnl configure.ac — prt: a POV-Ray-compatible scene interpreter and Whitted ray tracer
 AC_INIT([prt], [0.1.0], [], [prt])
-AC_CONFIG_SRCDIR([cli/main.c])
+AC_CONFIG_SRCDIR([lexer/source.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Wno-portability silent-rules])
@@ -8,6 +8,7 @@ AM_SILENT_RULES([yes])
 AC_PROG_CC
 AC_PROG_CXX
 AM_PROG_AR
+AC_PROG_RANLIB
 
 AC_PATH_PROG([BISON], [bison])
 AC_PATH_PROG([FLEX], [flex])
