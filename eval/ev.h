@@ -139,4 +139,8 @@ void bld_default(Ev *ev, const Ast *blocks);  /* #default { texture/pigment/fini
 void bld_finish(Ev *ev);                      /* complete ev->scene before rendering */
 /* Placing a declared object at top level (`object { S }` goes through bld_toplevel). */
 
+/* Layered texture values (`#declare T = texture {...} texture {...}`, as POV-Ray allows): puts
+ * the V_TEXTURE `top` over the V_TEXTURE *acc (later layers are on top). Added by the builders. */
+void bld_texture_layer(Ev *ev, Value *acc, const Value *top);
+
 #endif

@@ -30,4 +30,7 @@ int ev_run_ast(Ev *ev, const Ast *list);
  * defaults filled) and returns it. The Ev still owns it; valid until the next ev_run_* call. */
 const RgScene *ev_scene(Ev *ev);
 
+/* Stable text dump of a render graph (--dump-graph, tests); written by eval/bld_dump.c. */
+void bld_dump_scene(FILE *out, const RgScene *s);
+
 #endif

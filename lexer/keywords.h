@@ -2,6 +2,8 @@
 #ifndef PRT_KEYWORDS_H
 #define PRT_KEYWORDS_H
 
+#include <stddef.h>
+
 /* keywords.def holds one line per POV-Ray 3.7 reserved word:
  *     KW(word, CLASS)
  * and one line per directive word (after '#'):
@@ -43,5 +45,7 @@ const char *dir_name(DirId d);
 int dir_lookup(const char *s, size_t n);  /* DirId or -1 */
 /* "did you mean": the closest keyword to a misspelt word (edit distance <= 2), or NULL */
 const char *kw_suggest(const char *s, size_t n);
+/* the same for a misspelt directive word (without the '#'), or NULL */
+const char *dir_suggest(const char *s, size_t n);
 
 #endif

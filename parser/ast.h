@@ -77,6 +77,28 @@ typedef enum AstKind {
 
 enum { AST_LE = 256, AST_GE, AST_EQ, AST_NE };
 
+/* Additional forms the parser produces (added with the front end; the list above still holds):
+ *   A_DECLARE  nkids == 3 when `#declare deprecated [once] ["message"] Name = ...`: kids[2] =
+ *              A_LIST of those A_KW/A_STR items. kids[1] may also be an A_IF/A_IFDEF (value
+ *              chosen by a conditional: `#declare S = #ifdef (A) sphere {...} #else ... #end`)
+ *              or an A_INCLUDE (`#declare M = #include "mesh.inc"`).
+ *   A_IF       may stand where an expression does when written in parentheses (math.inc:
+ *              `(#if (C) (A) #else #local X = 1; (X) #end)`): its branch lists hold directives
+ *              and one value. Two idioms that open a block inside #if branches come out as a
+ *              plain A_IF whose branches share the block's item list:
+ *                #if (C) merge { #else union { #end ITEMS }  -> A_IF(C, [merge{ITEMS}], [union{ITEMS}])
+ *                #if (C) merge { #end ITEMS #if (C) } #end   -> A_IF(C, [merge{ITEMS}], [ITEMS])
+ *   A_MACRO    kids[op] (the body) is NULL when the body opens or closes blocks across #if
+ *              branches in a way the AST cannot represent (shapes.inc HFCreate_, makegrass.inc):
+ *              the file still parses; calling such a macro must be reported as an error.
+ *   A_FUNCTION op == -2: `function W, H { body }` (height_field/image resolution form):
+ *              kids[0] = W, kids[1] = H, kids[2] = body (A_LIST).
+ *   A_DIRECTIVE #write/#read arguments may be A_LIST [A_KW type, expr] for `uint8 X`, `sint16be Y`.
+ *   A_KW       a FUNC keyword standing alone is an item (`text { internal 1 ... }`, julia's `sqr`).
+ *   A_NUM      a minus sign before a number literal is folded into it (`-1` is A_NUM -1).
+ *   A_VEC      commas between components are optional (`<1 2 3>`); a trailing comma is allowed.
+ *   A_CALL     commas between arguments are optional too; arguments may be blocks (`Foo(sphere{})`). */
+
 typedef struct Ast Ast;
 struct Ast {
     AstKind kind;

@@ -157,6 +157,11 @@ typedef struct RgGlobals {
     double max_intersections;   /* parsed, unused */
     int number_of_waves;
     int noise_generator;        /* 2 */
+    int version_missing;        /* the scene had no #version directive: POV-Ray 3.7 then renders
+                                 * it as a pre-3.7 scene (measured: no gamma unless assumed_gamma
+                                 * is given, rgb 0.5 written as 128 not 188; 3.6 filter opacity).
+                                 * Set by eval (or eval sets version to 3.62 instead). */
+    RgColor irid_wavelength;    /* global_settings irid_wavelength; all 0 = POV-Ray 3.7's default <0.70,0.52,0.48> */
 } RgGlobals;
 
 typedef struct RgScene {

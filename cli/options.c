@@ -1,0 +1,847 @@
+/* options.c — parsing prt's command line: POV-Ray +/- switches, Key=Value settings, GNU long options. */
+#include "cli/options.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* ---- small helpers ----------------------------------------------------------------------- */
+
+static char *xstrdup(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *p = malloc(n);
+    if (!p) {
+        fputs("prt: out of memory\n", stderr);
+        exit(1);
+    }
+    memcpy(p, s, n);
+    return p;
+}
+
+static void set_str(char **dst, const char *s)
+{
+    free(*dst);
+    *dst = xstrdup(s);
+}
+
+void cli_strlist_add(CliStrList *l, const char *s)
+{
+    if (l->n == l->cap) {
+        int cap = l->cap ? l->cap * 2 : 8;
+        char **v = realloc(l->v, (size_t)cap * sizeof *v);
+        if (!v) {
+            fputs("prt: out of memory\n", stderr);
+            exit(1);
+        }
+        l->v = v;
+        l->cap = cap;
+    }
+    l->v[l->n++] = xstrdup(s);
+}
+
+void cli_strlist_free(CliStrList *l)
+{
+    for (int i = 0; i < l->n; i++)
+        free(l->v[i]);
+    free(l->v);
+    l->v = NULL;
+    l->n = l->cap = 0;
+}
+
+static void add_include_dir(CliOptions *o, const char *dir)
+{
+    for (int i = 0; i < o->include_dirs.n; i++)
+        if (!strcmp(o->include_dirs.v[i], dir))
+            return; /* "If you specify the exact same path twice it is only counted once." */
+    cli_strlist_add(&o->include_dirs, dir);
+}
+
+static int usage(const char *where, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static int usage(const char *where, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "prt: %s", where ? where : "");
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    return 2;
+}
+
+/* Whole-string numbers; leading/trailing blanks allowed (INI values), nothing else. */
+static int parse_double(const char *s, double *out)
+{
+    char *end;
+    while (*s == ' ' || *s == '\t')
+        s++;
+    if (!*s)
+        return -1;
+    errno = 0;
+    double v = strtod(s, &end);
+    while (*end == ' ' || *end == '\t')
+        end++;
+    if (*end || errno == ERANGE || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int parse_int(const char *s, int *out)
+{
+    char *end;
+    while (*s == ' ' || *s == '\t')
+        s++;
+    if (!*s)
+        return -1;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    while (*end == ' ' || *end == '\t')
+        end++;
+    if (*end || errno == ERANGE || v < -1000000000L || v > 1000000000L)
+        return -1;
+    *out = (int)v;
+    return 0;
+}
+
+/* POV-Ray booleans: true/yes/on/1 are on, anything else is off. */
+static int parse_bool(const char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+        n--;
+    return (n == 4 && !strncasecmp(s, "true", 4)) || (n == 3 && !strncasecmp(s, "yes", 3)) ||
+           (n == 2 && !strncasecmp(s, "on", 2)) || (n == 1 && s[0] == '1');
+}
+
+void cli_options_init(CliOptions *o)
+{
+    memset(o, 0, sizeof *o);
+    o->mode = CLI_RENDER;
+    o->output_to_file = 1;
+    o->bits = 8;
+    o->width = 320;
+    o->height = 240;
+    o->aa_threshold = 0.3;
+    o->aa_method = 1;
+    o->aa_depth = 3;
+    o->jitter = 1;
+    o->jitter_amount = 1.0;
+    o->aa_gamma = 2.5;
+    o->quality = 9;
+    o->initial_frame = o->final_frame = 1;
+    o->final_clock = 1.0;
+    o->start_row = o->end_row = o->start_col = o->end_col = -1;
+    o->min_psnr = 35.0;
+    o->max_off = 0.01;
+}
+
+void cli_options_free(CliOptions *o)
+{
+    free(o->input);
+    free(o->output);
+    free(o->diff_path);
+    free(o->keep_dir);
+    free(o->povray);
+    cli_strlist_free(&o->include_dirs);
+    cli_strlist_free(&o->declares);
+    memset(o, 0, sizeof *o);
+}
+
+/* ---- output types and names --------------------------------------------------------------- */
+
+const char *cli_type_ext(char type)
+{
+    switch (type) {
+    case 'T': case 'C': case 'S': return "tga";
+    case 'P': return "ppm";
+    case 'E': return "exr";
+    case 'H': return "hdr";
+    case 'J': return "jpg";
+    case 'B': return "bmp";
+    case 'I': return "tif";  /* internal: TIFF chosen by -o x.tif (no POV-Ray letter) */
+    default: return "png";
+    }
+}
+
+static const char *base_name(const char *path)
+{
+    const char *s = strrchr(path, '/');
+    return s ? s + 1 : path;
+}
+
+char cli_ext_type(const char *path)
+{
+    static const struct { const char *ext; char type; } map[] = {
+        {"png", 'N'}, {"tga", 'T'}, {"ppm", 'P'}, {"pnm", 'P'}, {"exr", 'E'}, {"hdr", 'H'},
+        {"jpg", 'J'}, {"jpeg", 'J'}, {"bmp", 'B'}, {"tif", 'I'}, {"tiff", 'I'},
+    };
+    const char *dot = strrchr(base_name(path), '.');
+    if (!dot)
+        return 0;
+    for (size_t i = 0; i < sizeof map / sizeof *map; i++)
+        if (!strcasecmp(dot + 1, map[i].ext))
+            return map[i].type;
+    return 0;
+}
+
+static int same_type(char a, char b)
+{
+    if (a == 'C' || a == 'S') a = 'T';
+    if (b == 'C' || b == 'S') b = 'T';
+    return a == b;
+}
+
+static char *cat3(const char *a, const char *b, const char *c)
+{
+    size_t na = strlen(a), nb = strlen(b), nc = strlen(c);
+    char *p = malloc(na + nb + nc + 1);
+    if (!p) {
+        fputs("prt: out of memory\n", stderr);
+        exit(1);
+    }
+    memcpy(p, a, na);
+    memcpy(p + na, b, nb);
+    memcpy(p + na + nb, c, nc + 1);
+    return p;
+}
+
+/* The scene name: the input with directory and extension removed ("object" without input). */
+static char *scene_name(const CliOptions *o)
+{
+    const char *b = base_name(o->input ? o->input : "object.pov");
+    const char *dot = strrchr(b, '.');
+    size_t n = dot && dot != b ? (size_t)(dot - b) : strlen(b);
+    char *s = malloc(n + 1);
+    if (!s) {
+        fputs("prt: out of memory\n", stderr);
+        exit(1);
+    }
+    memcpy(s, b, n);
+    s[n] = '\0';
+    return s;
+}
+
+char *cli_output_path(const CliOptions *o)
+{
+    const char *out = o->output;
+    char type = o->out_type;
+    char *name = scene_name(o);
+    char *r;
+    struct stat st;
+    if (!out || !*out) {
+        r = cat3(name, ".", cli_type_ext(type));
+    } else if (out[strlen(out) - 1] == '/' || (stat(out, &st) == 0 && S_ISDIR(st.st_mode))) {
+        /* a directory: the default name inside it */
+        char *dir = cat3(out, out[strlen(out) - 1] == '/' ? "" : "/", name);
+        r = cat3(dir, ".", cli_type_ext(type));
+        free(dir);
+    } else {
+        char t = cli_ext_type(out);
+        if (t && (!type || same_type(t, type)))
+            r = xstrdup(out);           /* the extension chooses the format */
+        else
+            r = cat3(out, ".", cli_type_ext(type)); /* POV-Ray appends the type's extension */
+    }
+    free(name);
+    return r;
+}
+
+char *cli_scene_path(const char *input)
+{
+    if (access(input, F_OK) == 0)
+        return xstrdup(input);
+    if (!strchr(base_name(input), '.')) {
+        char *p = cat3(input, ".pov", "");
+        if (access(p, F_OK) == 0)
+            return p;
+        free(p);
+    }
+    return xstrdup(input);
+}
+
+/* ---- POV-Ray switches ----------------------------------------------------------------------- */
+
+typedef enum SwKind {
+    SW_WIDTH, SW_HEIGHT, SW_AA, SW_AA_METHOD, SW_AA_GAMMA, SW_AA_DEPTH, SW_JITTER, SW_LIBPATH,
+    SW_INPUT, SW_OUTPUT, SW_DISPLAY, SW_VERBOSE, SW_FILETYPE, SW_THREADS, SW_ALPHA, SW_QUALITY,
+    SW_CLOCK, SW_KFI, SW_KFF, SW_KI, SW_KF, SW_SR, SW_ER, SW_SC, SW_EC,
+    SW_IGNORE,          /* accepted with anything after it, ignored */
+    SW_IGNORE_NUM,      /* accepted with an optional number, ignored */
+    SW_HEADER,          /* +HI: accepted with a warning */
+    SW_HELP
+} SwKind;
+
+typedef struct SwDef {
+    const char *name;
+    SwKind kind;
+} SwDef;
+
+/* Longest name wins, so "AM" beats "A" and "HI" beats "H". */
+static const SwDef switches[] = {
+    {"W", SW_WIDTH}, {"H", SW_HEIGHT}, {"A", SW_AA}, {"AM", SW_AA_METHOD}, {"AG", SW_AA_GAMMA},
+    {"R", SW_AA_DEPTH}, {"J", SW_JITTER}, {"L", SW_LIBPATH}, {"I", SW_INPUT}, {"O", SW_OUTPUT},
+    {"D", SW_DISPLAY}, {"V", SW_VERBOSE}, {"F", SW_FILETYPE}, {"WT", SW_THREADS},
+    {"UA", SW_ALPHA}, {"Q", SW_QUALITY}, {"K", SW_CLOCK}, {"KFI", SW_KFI}, {"KFF", SW_KFF},
+    {"KI", SW_KI}, {"KF", SW_KF}, {"SR", SW_SR}, {"ER", SW_ER}, {"SC", SW_SC}, {"EC", SW_EC},
+    {"HI", SW_HEADER}, {"?", SW_HELP},
+    /* accepted and ignored: streams, bounding, display, animation and radiosity details */
+    {"GA", SW_IGNORE}, {"GD", SW_IGNORE}, {"GF", SW_IGNORE}, {"GR", SW_IGNORE}, {"GS", SW_IGNORE},
+    {"GW", SW_IGNORE}, {"GP", SW_IGNORE}, {"GI", SW_IGNORE}, {"TH", SW_IGNORE},
+    {"RVP", SW_IGNORE}, {"RF", SW_IGNORE}, {"HR", SW_IGNORE}, {"MV", SW_IGNORE_NUM},
+    {"MB", SW_IGNORE_NUM}, {"MI", SW_IGNORE_NUM}, {"WL", SW_IGNORE_NUM}, {"X", SW_IGNORE_NUM},
+    {"P", SW_IGNORE_NUM}, {"C", SW_IGNORE_NUM}, {"B", SW_IGNORE_NUM}, {"KC", SW_IGNORE_NUM},
+    {"UD", SW_IGNORE_NUM}, {"UF", SW_IGNORE_NUM}, {"UO", SW_IGNORE_NUM}, {"UL", SW_IGNORE_NUM},
+    {"UV", SW_IGNORE_NUM}, {"UR", SW_IGNORE_NUM}, {"SU", SW_IGNORE_NUM}, {"SF", SW_IGNORE_NUM},
+    {"EF", SW_IGNORE_NUM}, {"SP", SW_IGNORE_NUM}, {"EP", SW_IGNORE_NUM}, {"STP", SW_IGNORE_NUM},
+};
+
+static const SwDef *find_switch(const char *body)
+{
+    const SwDef *best = NULL;
+    size_t bestn = 0;
+    for (size_t i = 0; i < sizeof switches / sizeof *switches; i++) {
+        size_t n = strlen(switches[i].name);
+        if (n > bestn && !strncasecmp(body, switches[i].name, n)) {
+            best = &switches[i];
+            bestn = n;
+        }
+    }
+    return best;
+}
+
+static int sw_int(const char *arg, const char *v, int lo, int hi, int *out, const char *where)
+{
+    int x;
+    if (parse_int(v, &x) != 0)
+        return usage(where, "bad number in option '%s'", arg);
+    if (x < lo || x > hi)
+        return usage(where, "value out of range in option '%s' (%d to %d)", arg, lo, hi);
+    *out = x;
+    return 0;
+}
+
+static int sw_double(const char *arg, const char *v, double lo, double hi, double *out,
+                     const char *where)
+{
+    double x;
+    if (parse_double(v, &x) != 0)
+        return usage(where, "bad number in option '%s'", arg);
+    if (x < lo || x > hi)
+        return usage(where, "value out of range in option '%s' (%g to %g)", arg, lo, hi);
+    *out = x;
+    return 0;
+}
+
+static int file_type(CliOptions *o, const char *arg, const char *v, int on, const char *where)
+{
+    static const char letters[] = "NTCPEHJBS";
+    char t = (char)toupper((unsigned char)v[0]);
+    if (!strchr(letters, t) || !t)
+        return usage(where, "unknown output file type '%c' in option '%s'", v[0], arg);
+    o->out_type = t;
+    o->output_to_file = on;
+    if (v[1])
+        return sw_int(arg, v + 1, 5, 16, &o->bits, where);
+    return 0;
+}
+
+int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
+{
+    int on = arg[0] == '+';
+    const char *body = arg + 1;
+    const SwDef *d = find_switch(body);
+    if (!d || !*body)
+        return usage(where, "unknown option '%s'", arg);
+    const char *v = body + strlen(d->name);
+    switch (d->kind) {
+    case SW_WIDTH:
+        return sw_int(arg, v, 1, 65536, &o->width, where);
+    case SW_HEIGHT:
+        return sw_int(arg, v, 1, 65536, &o->height, where);
+    case SW_AA:
+        o->antialias = on;
+        return *v ? sw_double(arg, v, 0.0, 3.0, &o->aa_threshold, where) : 0;
+    case SW_AA_METHOD:
+        return sw_int(arg, v, 1, 2, &o->aa_method, where);
+    case SW_AA_GAMMA:
+        return sw_double(arg, v, 0.01, 100.0, &o->aa_gamma, where);
+    case SW_AA_DEPTH:
+        return sw_int(arg, v, 1, 9, &o->aa_depth, where);
+    case SW_JITTER:
+        o->jitter = on;
+        return *v ? sw_double(arg, v, 0.0, 1.0, &o->jitter_amount, where) : 0;
+    case SW_LIBPATH:
+        if (!*v)
+            return usage(where, "option '%s' needs a directory", arg);
+        add_include_dir(o, v);
+        return 0;
+    case SW_INPUT:
+        if (!*v)
+            return usage(where, "option '%s' needs a file name", arg);
+        set_str(&o->input, v);
+        return 0;
+    case SW_OUTPUT:
+        if (!*v)
+            return usage(where, "option '%s' needs a file name", arg);
+        set_str(&o->output, v);
+        return 0;
+    case SW_DISPLAY:
+        o->display = on;
+        return 0;
+    case SW_VERBOSE:
+        if (*v)
+            return usage(where, "unknown option '%s'", arg);
+        o->verbose = on;
+        return 0;
+    case SW_FILETYPE:
+        if (!*v) {
+            o->output_to_file = on;
+            return 0;
+        }
+        return file_type(o, arg, v, on, where);
+    case SW_THREADS:
+        return sw_int(arg, v, 1, 1024, &o->threads, where);
+    case SW_ALPHA:
+        if (*v)
+            return usage(where, "unknown option '%s'", arg);
+        o->alpha = on;
+        return 0;
+    case SW_QUALITY:
+        return sw_int(arg, v, 0, 11, &o->quality, where);
+    case SW_CLOCK:
+        return sw_double(arg, v, -1e300, 1e300, &o->clock, where);
+    case SW_KFI:
+        return sw_int(arg, v, -1000000000, 1000000000, &o->initial_frame, where);
+    case SW_KFF:
+        return sw_int(arg, v, -1000000000, 1000000000, &o->final_frame, where);
+    case SW_KI:
+        return sw_double(arg, v, -1e300, 1e300, &o->initial_clock, where);
+    case SW_KF:
+        return sw_double(arg, v, -1e300, 1e300, &o->final_clock, where);
+    case SW_SR:
+        return sw_double(arg, v, 0.0, 1e9, &o->start_row, where);
+    case SW_ER:
+        return sw_double(arg, v, 0.0, 1e9, &o->end_row, where);
+    case SW_SC:
+        return sw_double(arg, v, 0.0, 1e9, &o->start_col, where);
+    case SW_EC:
+        return sw_double(arg, v, 0.0, 1e9, &o->end_col, where);
+    case SW_HEADER:
+        fprintf(stderr, "prt: warning: %soption '%s' (include header) is not supported, ignored\n",
+                where ? where : "", arg);
+        return 0;
+    case SW_HELP:
+        o->mode = CLI_HELP;
+        return 0;
+    case SW_IGNORE:
+        return 0;
+    case SW_IGNORE_NUM: {
+        double x;
+        if (*v && parse_double(v, &x) != 0)
+            return usage(where, "bad number in option '%s'", arg);
+        return 0;
+    }
+    }
+    return usage(where, "unknown option '%s'", arg);
+}
+
+/* ---- INI-style settings ---------------------------------------------------------------------- */
+
+typedef enum SetKind {
+    ST_INPUT, ST_OUTPUT, ST_WIDTH, ST_HEIGHT, ST_AA, ST_AA_THRESH, ST_AA_DEPTH, ST_AA_METHOD,
+    ST_AA_GAMMA, ST_JITTER, ST_JITTER_AMOUNT, ST_LIBPATH, ST_DECLARE, ST_DISPLAY, ST_VERBOSE,
+    ST_THREADS, ST_FILETYPE, ST_ALPHA, ST_QUALITY, ST_CLOCK, ST_INIT_FRAME, ST_FINAL_FRAME,
+    ST_INIT_CLOCK, ST_FINAL_CLOCK, ST_SR, ST_ER, ST_SC, ST_EC, ST_TO_FILE, ST_BITS, ST_HEADER,
+    ST_IGNORE
+} SetKind;
+
+static const struct { const char *key; SetKind kind; } settings[] = {
+    {"Input_File_Name", ST_INPUT}, {"Output_File_Name", ST_OUTPUT}, {"Width", ST_WIDTH},
+    {"Height", ST_HEIGHT}, {"Antialias", ST_AA}, {"Antialias_Threshold", ST_AA_THRESH},
+    {"Antialias_Depth", ST_AA_DEPTH}, {"Sampling_Method", ST_AA_METHOD},
+    {"Antialias_Gamma", ST_AA_GAMMA}, {"Jitter", ST_JITTER}, {"Jitter_Amount", ST_JITTER_AMOUNT},
+    {"Library_Path", ST_LIBPATH}, {"Declare", ST_DECLARE}, {"Display", ST_DISPLAY},
+    {"Verbose", ST_VERBOSE}, {"Work_Threads", ST_THREADS}, {"Output_File_Type", ST_FILETYPE},
+    {"Output_Alpha", ST_ALPHA}, {"Quality", ST_QUALITY}, {"Clock", ST_CLOCK},
+    {"Initial_Frame", ST_INIT_FRAME}, {"Final_Frame", ST_FINAL_FRAME},
+    {"Initial_Clock", ST_INIT_CLOCK}, {"Final_Clock", ST_FINAL_CLOCK}, {"Start_Row", ST_SR},
+    {"End_Row", ST_ER}, {"Start_Column", ST_SC}, {"End_Column", ST_EC},
+    {"Output_to_File", ST_TO_FILE}, {"Bits_Per_Color", ST_BITS}, {"Include_Header", ST_HEADER},
+    /* POV-Ray settings accepted and ignored */
+    {"Pause_When_Done", ST_IGNORE}, {"Video_Mode", ST_IGNORE}, {"Palette", ST_IGNORE},
+    {"Display_Gamma", ST_IGNORE}, {"File_Gamma", ST_IGNORE}, {"Test_Abort", ST_IGNORE},
+    {"Test_Abort_Count", ST_IGNORE}, {"Continue_Trace", ST_IGNORE}, {"Create_Ini", ST_IGNORE},
+    {"Buffer_Output", ST_IGNORE}, {"Buffer_Size", ST_IGNORE}, {"Dither", ST_IGNORE},
+    {"Dither_Method", ST_IGNORE}, {"Bounding", ST_IGNORE}, {"Bounding_Threshold", ST_IGNORE},
+    {"Bounding_Method", ST_IGNORE}, {"Light_Buffer", ST_IGNORE}, {"Vista_Buffer", ST_IGNORE},
+    {"Remove_Bounds", ST_IGNORE}, {"Split_Unions", ST_IGNORE},
+    {"Max_Image_Buffer_Memory", ST_IGNORE}, {"Debug_Console", ST_IGNORE},
+    {"Fatal_Console", ST_IGNORE}, {"Render_Console", ST_IGNORE},
+    {"Statistic_Console", ST_IGNORE}, {"Warning_Console", ST_IGNORE},
+    {"All_Console", ST_IGNORE}, {"Debug_File", ST_IGNORE}, {"Fatal_File", ST_IGNORE},
+    {"Render_File", ST_IGNORE}, {"Statistic_File", ST_IGNORE}, {"Warning_File", ST_IGNORE},
+    {"All_File", ST_IGNORE}, {"Warning_Level", ST_IGNORE}, {"Version", ST_IGNORE},
+    {"Cyclic_Animation", ST_IGNORE}, {"Field_Render", ST_IGNORE}, {"Odd_Field", ST_IGNORE},
+    {"Subset_Start_Frame", ST_IGNORE}, {"Subset_End_Frame", ST_IGNORE},
+    {"Frame_Step", ST_IGNORE}, {"Pre_Scene_Command", ST_IGNORE},
+    {"Pre_Frame_Command", ST_IGNORE}, {"Post_Scene_Command", ST_IGNORE},
+    {"Post_Frame_Command", ST_IGNORE}, {"User_Abort_Command", ST_IGNORE},
+    {"Fatal_Error_Command", ST_IGNORE}, {"Pre_Scene_Return", ST_IGNORE},
+    {"Pre_Frame_Return", ST_IGNORE}, {"Post_Scene_Return", ST_IGNORE},
+    {"Post_Frame_Return", ST_IGNORE}, {"User_Abort_Return", ST_IGNORE},
+    {"Fatal_Error_Return", ST_IGNORE}, {"Render_Block_Size", ST_IGNORE},
+    {"Render_Pattern", ST_IGNORE}, {"Render_Block_Step", ST_IGNORE},
+    {"Preview_Start_Size", ST_IGNORE}, {"Preview_End_Size", ST_IGNORE},
+    {"Draw_Vistas", ST_IGNORE}, {"High_Reproducibility", ST_IGNORE},
+    {"Radiosity_File_Name", ST_IGNORE}, {"Radiosity_From_File", ST_IGNORE},
+    {"Radiosity_To_File", ST_IGNORE}, {"Radiosity_Vain_Pretrace", ST_IGNORE},
+    {"Compression", ST_IGNORE}, {"Grayscale_Output", ST_IGNORE}, {"Histogram_Type", ST_IGNORE},
+    {"Histogram_Name", ST_IGNORE}, {"Histogram_Grid_Size", ST_IGNORE},
+    {"Clockless_Animation", ST_IGNORE}, {"Real_Time_Raytracing", ST_IGNORE},
+    {"Output_File_Gamma", ST_IGNORE}, {"Use_Read_Stdin", ST_IGNORE},
+};
+
+static int set_int(const char *text, const char *v, int lo, int hi, int *out, const char *where)
+{
+    int x;
+    if (parse_int(v, &x) != 0)
+        return usage(where, "bad number in '%s'", text);
+    if (x < lo || x > hi)
+        return usage(where, "value out of range in '%s' (%d to %d)", text, lo, hi);
+    *out = x;
+    return 0;
+}
+
+static int set_double(const char *text, const char *v, double lo, double hi, double *out,
+                      const char *where)
+{
+    double x;
+    if (parse_double(v, &x) != 0)
+        return usage(where, "bad number in '%s'", text);
+    if (x < lo || x > hi)
+        return usage(where, "value out of range in '%s' (%g to %g)", text, lo, hi);
+    *out = x;
+    return 0;
+}
+
+int cli_apply_setting(CliOptions *o, const char *key, const char *value, const char *text,
+                      const char *where)
+{
+    int kind = -1;
+    for (size_t i = 0; i < sizeof settings / sizeof *settings; i++)
+        if (!strcasecmp(key, settings[i].key)) {
+            kind = (int)settings[i].kind;
+            break;
+        }
+    if (kind < 0)
+        return usage(where, "unknown option '%s'", key);
+    switch ((SetKind)kind) {
+    case ST_INPUT:
+    case ST_OUTPUT:
+    case ST_LIBPATH:
+        if (!*value)
+            return usage(where, "'%s' needs a value", text);
+        if (kind == ST_INPUT)
+            set_str(&o->input, value);
+        else if (kind == ST_OUTPUT)
+            set_str(&o->output, value);
+        else
+            add_include_dir(o, value);
+        return 0;
+    case ST_WIDTH: return set_int(text, value, 1, 65536, &o->width, where);
+    case ST_HEIGHT: return set_int(text, value, 1, 65536, &o->height, where);
+    case ST_AA: o->antialias = parse_bool(value); return 0;
+    case ST_AA_THRESH: return set_double(text, value, 0.0, 3.0, &o->aa_threshold, where);
+    case ST_AA_DEPTH: return set_int(text, value, 1, 9, &o->aa_depth, where);
+    case ST_AA_METHOD: return set_int(text, value, 1, 2, &o->aa_method, where);
+    case ST_AA_GAMMA: return set_double(text, value, 0.01, 100.0, &o->aa_gamma, where);
+    case ST_JITTER: o->jitter = parse_bool(value); return 0;
+    case ST_JITTER_AMOUNT: return set_double(text, value, 0.0, 1.0, &o->jitter_amount, where);
+    case ST_DECLARE: {
+        const char *eq = strchr(value, '=');
+        if (!eq || eq == value || !eq[1])
+            return usage(where, "bad declaration '%s' (expected Declare=Name=Value)", text);
+        cli_strlist_add(&o->declares, value);
+        return 0;
+    }
+    case ST_DISPLAY: o->display = parse_bool(value); return 0;
+    case ST_VERBOSE: o->verbose = parse_bool(value); return 0;
+    case ST_THREADS: return set_int(text, value, 1, 1024, &o->threads, where);
+    case ST_FILETYPE: {
+        static const char letters[] = "NTCPEHJBS";
+        char t = (char)toupper((unsigned char)value[0]);
+        if (!t || value[1] || !strchr(letters, t))
+            return usage(where, "unknown output file type in '%s'", text);
+        o->out_type = t;
+        return 0;
+    }
+    case ST_ALPHA: o->alpha = parse_bool(value); return 0;
+    case ST_QUALITY: return set_int(text, value, 0, 11, &o->quality, where);
+    case ST_CLOCK: return set_double(text, value, -1e300, 1e300, &o->clock, where);
+    case ST_INIT_FRAME:
+        return set_int(text, value, -1000000000, 1000000000, &o->initial_frame, where);
+    case ST_FINAL_FRAME:
+        return set_int(text, value, -1000000000, 1000000000, &o->final_frame, where);
+    case ST_INIT_CLOCK: return set_double(text, value, -1e300, 1e300, &o->initial_clock, where);
+    case ST_FINAL_CLOCK: return set_double(text, value, -1e300, 1e300, &o->final_clock, where);
+    case ST_SR: return set_double(text, value, 0.0, 1e9, &o->start_row, where);
+    case ST_ER: return set_double(text, value, 0.0, 1e9, &o->end_row, where);
+    case ST_SC: return set_double(text, value, 0.0, 1e9, &o->start_col, where);
+    case ST_EC: return set_double(text, value, 0.0, 1e9, &o->end_col, where);
+    case ST_TO_FILE: o->output_to_file = parse_bool(value); return 0;
+    case ST_BITS: return set_int(text, value, 5, 16, &o->bits, where);
+    case ST_HEADER:
+        fprintf(stderr, "prt: warning: %s'%s' (include header) is not supported, ignored\n",
+                where ? where : "", text);
+        return 0;
+    case ST_IGNORE:
+        return 0;
+    }
+    return usage(where, "unknown option '%s'", key);
+}
+
+/* "Key=Value" given on the command line. */
+static int apply_setting_text(CliOptions *o, const char *text, const char *where)
+{
+    const char *eq = strchr(text, '=');
+    size_t kn = (size_t)(eq - text);
+    char key[128];
+    while (kn && (text[kn - 1] == ' ' || text[kn - 1] == '\t'))
+        kn--;
+    if (kn == 0 || kn >= sizeof key)
+        return usage(where, "unknown option '%s'", text);
+    memcpy(key, text, kn);
+    key[kn] = '\0';
+    const char *v = eq + 1;
+    while (*v == ' ' || *v == '\t')
+        v++;
+    return cli_apply_setting(o, key, v, text, where);
+}
+
+/* ---- the command line ------------------------------------------------------------------------- */
+
+typedef enum LongKind {
+    LO_OUTPUT, LO_WIDTH, LO_HEIGHT, LO_THREADS, LO_QUIET, LO_HELP, LO_VERSION, LO_DUMP_TOKENS,
+    LO_DUMP_AST, LO_DUMP_GRAPH, LO_STATS, LO_INCLUDE, LO_VERBOSE,
+    LO_DIFF, LO_MIN_PSNR, LO_MAX_OFF, LO_KEEP, LO_POVRAY
+} LongKind;
+
+static const struct { const char *name; char shortopt; LongKind kind; int has_arg, compare; } longs[] = {
+    {"output", 'o', LO_OUTPUT, 1, 0},
+    {"width", 'W', LO_WIDTH, 1, 0},
+    {"height", 'H', LO_HEIGHT, 1, 0},
+    {"threads", 0, LO_THREADS, 1, 0},
+    {"quiet", 'q', LO_QUIET, 0, 0},
+    {"help", 'h', LO_HELP, 0, 0},
+    {"version", 0, LO_VERSION, 0, 0},
+    {"dump-tokens", 0, LO_DUMP_TOKENS, 0, 0},
+    {"dump-ast", 0, LO_DUMP_AST, 0, 0},
+    {"dump-graph", 0, LO_DUMP_GRAPH, 0, 0},
+    {"stats", 0, LO_STATS, 0, 0},
+    {"include-dir", 'I', LO_INCLUDE, 1, 0},
+    {"verbose", 0, LO_VERBOSE, 0, 0},
+    {"diff", 0, LO_DIFF, 1, 1},
+    {"min-psnr", 0, LO_MIN_PSNR, 1, 1},
+    {"max-off", 0, LO_MAX_OFF, 1, 1},
+    {"keep", 0, LO_KEEP, 1, 1},
+    {"povray", 0, LO_POVRAY, 1, 1},
+};
+
+static int set_mode(CliOptions *o, CliMode m, const char *opt)
+{
+    if (o->mode == CLI_COMPARE)
+        return usage(NULL, "option '%s' cannot be used with 'prt compare'", opt);
+    if (o->mode != CLI_RENDER && o->mode != CLI_HELP && o->mode != CLI_VERSION && o->mode != m)
+        return usage(NULL, "option '%s' cannot be combined with another --dump option", opt);
+    if (o->mode != CLI_HELP && o->mode != CLI_VERSION)
+        o->mode = m;
+    return 0;
+}
+
+static int long_int(const char *opt, const char *v, int lo, int hi, int *out)
+{
+    int x;
+    if (parse_int(v, &x) != 0)
+        return usage(NULL, "bad number '%s' for option '%s'", v, opt);
+    if (x < lo || x > hi)
+        return usage(NULL, "value out of range for option '%s' (%d to %d)", opt, lo, hi);
+    *out = x;
+    return 0;
+}
+
+static int long_double(const char *opt, const char *v, double lo, double hi, double *out)
+{
+    double x;
+    if (parse_double(v, &x) != 0)
+        return usage(NULL, "bad number '%s' for option '%s'", v, opt);
+    if (x < lo || x > hi)
+        return usage(NULL, "value out of range for option '%s' (%g to %g)", opt, lo, hi);
+    *out = x;
+    return 0;
+}
+
+static int apply_long(CliOptions *o, int k, const char *opt, const char *val)
+{
+    switch ((LongKind)k) {
+    case LO_OUTPUT:
+        if (!*val)
+            return usage(NULL, "option '%s' needs a file name", opt);
+        set_str(&o->output, val);
+        return 0;
+    case LO_WIDTH: return long_int(opt, val, 1, 65536, &o->width);
+    case LO_HEIGHT: return long_int(opt, val, 1, 65536, &o->height);
+    case LO_THREADS: return long_int(opt, val, 0, 1024, &o->threads);
+    case LO_QUIET: o->quiet = 1; return 0;
+    case LO_HELP: o->mode = CLI_HELP; return 0;
+    case LO_VERSION: if (o->mode != CLI_HELP) o->mode = CLI_VERSION; return 0;
+    case LO_DUMP_TOKENS: return set_mode(o, CLI_DUMP_TOKENS, opt);
+    case LO_DUMP_AST: return set_mode(o, CLI_DUMP_AST, opt);
+    case LO_DUMP_GRAPH: return set_mode(o, CLI_DUMP_GRAPH, opt);
+    case LO_STATS: o->stats = 1; return 0;
+    case LO_VERBOSE: o->verbose = 1; return 0;
+    case LO_INCLUDE:
+        if (!*val)
+            return usage(NULL, "option '%s' needs a directory", opt);
+        add_include_dir(o, val);
+        return 0;
+    case LO_DIFF:
+        if (!*val)
+            return usage(NULL, "option '%s' needs a file name", opt);
+        set_str(&o->diff_path, val);
+        return 0;
+    case LO_KEEP:
+        if (!*val)
+            return usage(NULL, "option '%s' needs a directory", opt);
+        set_str(&o->keep_dir, val);
+        return 0;
+    case LO_POVRAY:
+        if (!*val)
+            return usage(NULL, "option '%s' needs a program", opt);
+        set_str(&o->povray, val);
+        return 0;
+    case LO_MIN_PSNR: return long_double(opt, val, -1e9, 1e9, &o->min_psnr);
+    case LO_MAX_OFF: return long_double(opt, val, 0.0, 1.0, &o->max_off);
+    }
+    return usage(NULL, "unknown option '%s'", opt);
+}
+
+static int has_ext(const char *s, const char *ext)
+{
+    size_t n = strlen(s), e = strlen(ext);
+    return n > e && !strcasecmp(s + n - e, ext);
+}
+
+static int set_input(CliOptions *o, const char *arg)
+{
+    if (o->input && strcmp(o->input, arg))
+        return usage(NULL, "more than one scene file: '%s' and '%s'", o->input, arg);
+    set_str(&o->input, arg);
+    return 0;
+}
+
+/* A bare argument: an .ini file, an INI file named without extension, or the scene. */
+static int bare_arg(CliOptions *o, const char *arg)
+{
+    if (has_ext(arg, ".ini"))
+        return cli_read_ini(o, arg, 0);
+    if (!strchr(base_name(arg), '.') && access(arg, F_OK) != 0) {
+        char *ini = cat3(arg, ".ini", "");
+        int is_ini = access(ini, F_OK) == 0;
+        int rc = is_ini ? cli_read_ini(o, ini, 0) : 0;
+        free(ini);
+        if (is_ini)
+            return rc;
+    }
+    return set_input(o, arg);
+}
+
+int cli_parse_args(CliOptions *o, int argc, char **argv)
+{
+    int i = 1, rc = 0;
+    int only_opts = 0;
+    if (argc > 1 && !strcmp(argv[1], "compare")) {
+        o->mode = CLI_COMPARE;
+        i = 2;
+    }
+    /* POV-Ray: "+H" or "-?" alone on the command line is the help switch. */
+    if (argc == 2 && (!strcasecmp(argv[1], "+h") || !strcasecmp(argv[1], "-?") ||
+                      !strcasecmp(argv[1], "+?"))) {
+        o->mode = CLI_HELP;
+        return 0;
+    }
+    for (; i < argc && rc == 0; i++) {
+        const char *a = argv[i];
+        if (only_opts) {
+            rc = bare_arg(o, a);
+        } else if (!strcmp(a, "--")) {
+            only_opts = 1;
+        } else if (a[0] == '-' && a[1] == '-') {
+            const char *name = a + 2;
+            const char *eq = strchr(name, '=');
+            size_t n = eq ? (size_t)(eq - name) : strlen(name);
+            int k = -1;
+            for (size_t j = 0; j < sizeof longs / sizeof *longs; j++)
+                if (strlen(longs[j].name) == n && !strncmp(name, longs[j].name, n)) {
+                    k = (int)j;
+                    break;
+                }
+            char opt[64];
+            snprintf(opt, sizeof opt, "--%.*s", (int)(n < 40 ? n : 40), name);
+            if (k < 0)
+                return usage(NULL, "unknown option '%s'", a);
+            if (longs[k].compare && o->mode != CLI_COMPARE)
+                return usage(NULL, "option '%s' is only for 'prt compare'", opt);
+            const char *val = NULL;
+            if (longs[k].has_arg) {
+                if (eq)
+                    val = eq + 1;
+                else if (i + 1 < argc)
+                    val = argv[++i];
+                else
+                    return usage(NULL, "option '%s' needs a value", opt);
+            } else if (eq) {
+                return usage(NULL, "option '%s' takes no value", opt);
+            }
+            rc = apply_long(o, (int)longs[k].kind, opt, val);
+        } else if (a[0] == '-' && a[1] && !a[2] && strchr("oWHqhI", a[1])) {
+            /* GNU short options: -o FILE, -W N, -H N, -I DIR, -q, -h */
+            int k = -1;
+            for (size_t j = 0; j < sizeof longs / sizeof *longs; j++)
+                if (longs[j].shortopt == a[1])
+                    k = (int)j;
+            const char *val = NULL;
+            if (longs[k].has_arg) {
+                if (i + 1 >= argc)
+                    return usage(NULL, "option '%s' needs a value", a);
+                val = argv[++i];
+            }
+            rc = apply_long(o, (int)longs[k].kind, a, val);
+        } else if ((a[0] == '+' || a[0] == '-') && a[1]) {
+            rc = cli_apply_switch(o, a, NULL);
+        } else if (a[0] != '+' && a[0] != '-' && strchr(a, '=') && access(a, F_OK) != 0) {
+            rc = apply_setting_text(o, a, NULL);
+        } else if (a[0] == '+' || a[0] == '-') {
+            return usage(NULL, "unknown option '%s'", a);
+        } else {
+            rc = bare_arg(o, a);
+        }
+    }
+    if (rc)
+        return rc;
+    if (o->mode == CLI_HELP || o->mode == CLI_VERSION)
+        return 0;
+    if (!o->input)
+        return usage(NULL, "no scene file given (try 'prt --help')");
+    return 0;
+}

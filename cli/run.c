@@ -1,0 +1,310 @@
+/* run.c — the render pipeline (scene -> eval -> rt_render -> image file), its summary, the --dump modes. */
+#include "cli/options.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "eval/eval.h"
+#include "lexer/diag.h"
+#include "lexer/source.h"
+#include "parser/arena.h"
+#include "parser/ast.h"
+#include "parser/parse.h"
+#include "render/img.h"
+#include "render/render.h"
+
+/* Declared by the builders (eval/bld_dump.c): the --dump-graph text of a finished scene. */
+extern void bld_dump_scene(FILE *out, const RgScene *scene);
+
+#define PRT_STD_INCLUDE "/usr/share/povray-3.7/include"
+
+/* The one piece of process state: set by SIGINT/SIGTERM, read by the tracer through
+ * RtOptions.cancel. A signal handler can reach nothing else. */
+static volatile int cli_cancel;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    cli_cancel = 1;
+}
+
+static void install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sa.sa_flags = (int)SA_RESETHAND; /* a second interrupt ends prt at once */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+/* Include path: the +L/-I directories, then $POVINC (':'-separated), then the standard one. */
+static void setup_includes(SrcSet *src, const CliOptions *o)
+{
+    for (int i = 0; i < o->include_dirs.n; i++)
+        src_add_include_dir(src, o->include_dirs.v[i]);
+    const char *env = getenv("POVINC");
+    if (env && *env) {
+        char *copy = strdup(env), *save = NULL;
+        if (copy)
+            for (char *d = strtok_r(copy, ":", &save); d; d = strtok_r(NULL, ":", &save))
+                src_add_include_dir(src, d);
+        free(copy);
+    }
+    src_add_include_dir(src, PRT_STD_INCLUDE);
+}
+
+/* Checks that the scene file can be read; prints the error and returns NULL when not. */
+static char *open_scene(const CliOptions *o)
+{
+    char *path = cli_scene_path(o->input);
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        fprintf(stderr, "prt: cannot read scene file '%s': %s\n", o->input, strerror(errno));
+        free(path);
+        return NULL;
+    }
+    fclose(f);
+    return path;
+}
+
+static void ev_options(const CliOptions *o, EvOptions *eo)
+{
+    memset(eo, 0, sizeof *eo);
+    eo->clock = o->clock;
+    eo->image_width = o->width;
+    eo->image_height = o->height;
+    eo->declares = (const char *const *)o->declares.v;
+    eo->ndeclares = o->declares.n;
+    eo->quiet = o->quiet;
+    eo->debug_out = stderr;
+}
+
+/* Pixel index (0-based) of a +SR/+ER/+SC/+EC value: pixels from 1, or a fraction below 1. */
+static int region_index(double v, int size, int is_end)
+{
+    int i;
+    if (v < 1.0)
+        i = (int)(v * size) - (is_end ? 1 : 0);
+    else
+        i = (int)v - 1;
+    if (i < 0)
+        i = 0;
+    if (i > size - 1)
+        i = size - 1;
+    return i;
+}
+
+/* A partial render keeps the full image size with the rest black, as POV-Ray 3.7 writes it. */
+static void apply_region(const CliOptions *o, float *pix, int w, int h)
+{
+    if (o->start_row < 0 && o->end_row < 0 && o->start_col < 0 && o->end_col < 0)
+        return;
+    int r0 = o->start_row < 0 ? 0 : region_index(o->start_row, h, 0);
+    int r1 = o->end_row < 0 ? h - 1 : region_index(o->end_row, h, 1);
+    int c0 = o->start_col < 0 ? 0 : region_index(o->start_col, w, 0);
+    int c1 = o->end_col < 0 ? w - 1 : region_index(o->end_col, w, 1);
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            if (y < r0 || y > r1 || x < c0 || x > c1)
+                memset(pix + ((size_t)y * (size_t)w + (size_t)x) * 4, 0, 4 * sizeof(float));
+}
+
+static void print_summary(const CliOptions *o, const char *scene, const char *out,
+                          const RtStats *st, double parse_s, double build_s, double total_s)
+{
+    const char *rule =
+        "----------------------------------------------------------------------------\n";
+    uint64_t total = st->camera_rays + st->aa_samples + st->shadow_rays + st->reflected_rays +
+                     st->refracted_rays;
+    fputs(rule, stderr);
+    fprintf(stderr, "Render Statistics for %s\n", scene);
+    fprintf(stderr, "Image Resolution %d x %d%s%s\n", o->width, o->height,
+            out ? ", written to " : "", out ? out : "");
+    fputs(rule, stderr);
+    fprintf(stderr, "Camera Rays:     %12llu\n", (unsigned long long)st->camera_rays);
+    fprintf(stderr, "AA Samples:      %12llu\n", (unsigned long long)st->aa_samples);
+    fprintf(stderr, "Shadow Rays:     %12llu\n", (unsigned long long)st->shadow_rays);
+    fprintf(stderr, "Reflected Rays:  %12llu\n", (unsigned long long)st->reflected_rays);
+    fprintf(stderr, "Refracted Rays:  %12llu\n", (unsigned long long)st->refracted_rays);
+    fprintf(stderr, "Total Rays:      %12llu\n", (unsigned long long)total);
+    fputs(rule, stderr);
+    fprintf(stderr, "Parse Time:      %12.3f s\n", parse_s);
+    fprintf(stderr, "Build Time:      %12.3f s\n", build_s);
+    fprintf(stderr, "Trace Time:      %12.3f s   using %d thread(s)", st->trace_seconds,
+            st->threads_used);
+    if (st->trace_seconds > 0)
+        fprintf(stderr, ", %.2f M rays/s", (double)total / st->trace_seconds * 1e-6);
+    fputc('\n', stderr);
+    fprintf(stderr, "Total Time:      %12.3f s\n", total_s);
+    if (o->stats)
+        fprintf(stderr, "Left Out:        %s\n", st->left_out[0] ? st->left_out : "nothing");
+    fputs(rule, stderr);
+}
+
+int cli_run_render(const CliOptions *o)
+{
+    double t_start = now();
+    char *scene = open_scene(o);
+    if (!scene)
+        return 1;
+    char *out = o->output_to_file ? cli_output_path(o) : NULL;
+    install_signals();
+
+    SrcSet *src = src_new();
+    Diag *diag = diag_new(src, stderr);
+    diag_set_quiet_warnings(diag, o->quiet);
+    setup_includes(src, o);
+    EvOptions eo;
+    ev_options(o, &eo);
+    Ev *ev = ev_new(src, diag, &eo);
+    int rc = 1;
+    float *pix = NULL;
+
+    if (o->verbose && !o->quiet)
+        fprintf(stderr, "prt: rendering %s to %s, %dx%d, antialias %s, %d thread(s)\n", scene,
+                out ? out : "(no file)", o->width, o->height, o->antialias ? "on" : "off",
+                o->threads);
+
+    double t0 = now();
+    if (ev_run_file(ev, scene) != 0 || diag_errors(diag) > 0)
+        goto done;
+    double t1 = now();
+    const RgScene *rg = ev_scene(ev);
+    double t2 = now();
+    if (!rg || diag_errors(diag) > 0)
+        goto done;
+    if (cli_cancel) {
+        fputs("prt: interrupted\n", stderr);
+        rc = 130;
+        goto done;
+    }
+
+    RtOptions ro;
+    rt_options_default(&ro);
+    ro.width = o->width;
+    ro.height = o->height;
+    ro.antialias = o->antialias;
+    ro.aa_threshold = o->aa_threshold;
+    ro.aa_method = o->aa_method;
+    ro.aa_depth = o->aa_depth;
+    ro.jitter = o->jitter;
+    ro.jitter_amount = o->jitter_amount;
+    ro.threads = o->threads;
+    ro.quiet = o->quiet;
+    ro.progress = !o->quiet && isatty(STDERR_FILENO);
+    ro.alpha = o->alpha;
+    ro.cancel = &cli_cancel;
+    {
+        char t = out ? cli_ext_type(out) : 0;
+        if (t == 'E' || t == 'H')
+            ro.file_gamma = 1.0;        /* OpenEXR and Radiance HDR hold linear light */
+    }
+    size_t n = (size_t)o->width * (size_t)o->height;
+    pix = calloc(n * 4, sizeof(float));
+    if (!pix) {
+        fprintf(stderr, "prt: out of memory for a %dx%d image\n", o->width, o->height);
+        goto done;
+    }
+    RtStats st;
+    memset(&st, 0, sizeof st);
+    if (rt_render(rg, &ro, pix, &st) != 0) {
+        fputs("prt: interrupted\n", stderr);
+        rc = 130;
+        goto done;
+    }
+    apply_region(o, pix, o->width, o->height);
+    if (out) {
+        ImgBuf img = {o->width, o->height, o->alpha ? 4 : 3, pix};
+        if (!o->alpha)
+            for (size_t i = 0; i < n; i++)      /* RGBA -> RGB in place (forward is safe) */
+                for (int c = 0; c < 3; c++)
+                    pix[i * 3 + (size_t)c] = pix[i * 4 + (size_t)c];
+        char err[1024];
+        if (cli_cancel) {
+            fputs("prt: interrupted\n", stderr);
+            rc = 130;
+            goto done;
+        }
+        if (img_write(out, &img, err, sizeof err) != 0) {
+            fprintf(stderr, "prt: %s\n", err);
+            goto done;
+        }
+    }
+    rc = 0;
+    if (!o->quiet)
+        print_summary(o, scene, out, &st, t1 - t0, (t2 - t1) + st.build_seconds,
+                      now() - t_start);
+
+done:
+    if (rc == 1 && diag_errors(diag) > 0 && !o->quiet)
+        fprintf(stderr, "prt: %d error(s), nothing rendered\n", diag_errors(diag));
+    free(pix);
+    ev_free(ev);
+    diag_free(diag);
+    src_free(src);
+    free(out);
+    free(scene);
+    return rc;
+}
+
+int cli_run_dump(const CliOptions *o)
+{
+    char *scene = open_scene(o);
+    if (!scene)
+        return 1;
+    SrcSet *src = src_new();
+    Diag *diag = diag_new(src, stderr);
+    diag_set_quiet_warnings(diag, o->quiet);
+    setup_includes(src, o);
+    int rc = 1;
+    if (o->mode == CLI_DUMP_GRAPH) {
+        EvOptions eo;
+        ev_options(o, &eo);
+        Ev *ev = ev_new(src, diag, &eo);
+        if (ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {
+            const RgScene *rg = ev_scene(ev);
+            if (rg && diag_errors(diag) == 0) {
+                bld_dump_scene(stdout, rg);
+                rc = 0;
+            }
+        }
+        ev_free(ev);
+    } else {
+        uint32_t id;
+        if (src_load(src, scene, &id) != 0) {
+            fprintf(stderr, "prt: cannot read scene file '%s': %s\n", scene, strerror(errno));
+        } else if (o->mode == CLI_DUMP_TOKENS) {
+            rc = lex_dump_tokens(src, diag, id, stdout) == 0 ? 0 : 1;
+        } else {
+            Arena *a = arena_new();
+            Ast *ast = NULL;
+            if (prs_parse(a, src, diag, id, &ast) == PRS_OK && diag_errors(diag) == 0) {
+                ast_dump(stdout, ast, src);
+                rc = 0;
+            }
+            arena_free(a);
+        }
+    }
+    if (fflush(stdout) != 0 && rc == 0) {
+        fprintf(stderr, "prt: cannot write the dump: %s\n", strerror(errno));
+        rc = 1;
+    }
+    diag_free(diag);
+    src_free(src);
+    free(scene);
+    return rc;
+}

@@ -1,0 +1,122 @@
+/* bld.h — private to the builders (eval/bld_*.c): builder state, wrappers and shared helpers. */
+#ifndef PRT_BLD_H
+#define PRT_BLD_H
+
+#include "eval/ev.h"
+
+/* Conventions shared by the builder files
+ * - Every RgObject the builders make is the first member of a BldObj (so a light_source
+ *   inside a CSG can travel with it), every RgFinish the first member of a BldFinish (old
+ *   `finish { ior }` forms). Only the builders create these, so the casts are safe.
+ * - Transforms are applied eagerly, as POV-Ray does: a transform composes into RgObject.xf
+ *   (object space -> parent space) and into the xf of every texture layer (pigment/normal
+ *   pattern space -> world) already attached anywhere in the object's subtree, into the
+ *   clipped_by/bounded_by objects (which live in the same space as the object itself, i.e.
+ *   the object's parent space: their xf maps to that space) and into lights inside CSG
+ *   (kept in world coordinates). Things given after a transform are not moved by it.
+ * - Textures, pigments, normals, finishes and interiors reachable from a value are shared
+ *   and never changed in place: every modification copies first (copy on write). Objects
+ *   are private to their owner: `object { S }` deep-copies S.
+ * - The default texture (#default) is applied when a top-level object is placed (POV's
+ *   Post_Process), so it is the default in force at placement time. */
+
+typedef struct BldObj {
+    RgObject o;
+    RgLight **lights;       /* light_sources inside this CSG (world coordinates) */
+    int nlights;
+} BldObj;
+
+typedef struct BldFinish {
+    RgFinish f;
+    double old_ior;         /* `finish { ior }` (deprecated): -1 when not given */
+    double old_caustics;    /* -1 when not given */
+} BldFinish;
+
+typedef struct BldMaterial {
+    RgTexture *tex;         /* NULL when not given */
+    RgTexture *itex;
+    RgInterior *inter;
+} BldMaterial;
+
+/* Camera as POV-Ray 3.7 keeps it while parsing (see bld_scene.c for the rules). */
+enum { BLD_CAM_PERSPECTIVE, BLD_CAM_ORTHOGRAPHIC };
+typedef struct BldCamera {
+    int type;
+    V3 location, direction, up, right, sky, look_at;
+    double angle;
+} BldCamera;
+
+enum {
+    BLD_WARN_NORMAL = 1u << 0,
+    BLD_WARN_AREA = 1u << 1,
+    BLD_WARN_MEDIA = 1u << 2,
+    BLD_WARN_LOOKS_LIKE = 1u << 3,
+    BLD_WARN_PHOTONS = 1u << 4,
+    BLD_WARN_IRID = 1u << 5
+};
+
+struct BldState {
+    RgTexture *def_tex;     /* #default texture (pigment black, finish POV defaults) */
+    BldCamera cam;          /* the scene camera (each camera block starts from the default) */
+    int cam_given;
+    unsigned warned;        /* BLD_WARN_* given once */
+};
+
+/* ---- bld_object.c ---- */
+int bld_is_object_kw(int kw);
+/* Builds an object block (shape, CSG, object{}, light_source) into a V_OBJECT or V_LIGHT. */
+void bld_object_value(Ev *ev, const Ast *block, Value *out);
+RgObject *bld_obj_copy(Ev *ev, const RgObject *o);
+/* Places a built object at top level: push-down, default texture, lights to the scene. */
+void bld_place_object(Ev *ev, RgObject *o);
+void bld_place_light(Ev *ev, const RgLight *l);
+
+/* ---- bld_material.c ---- */
+RgFinish *bld_new_finish(Ev *ev, const RgFinish *base);   /* NULL base: POV defaults */
+RgPigment *bld_pigment(Ev *ev, const Ast *block, const RgPigment *base);
+RgFinish *bld_finish_block(Ev *ev, const Ast *block, const RgFinish *base);
+RgNormal *bld_normal(Ev *ev, const Ast *block, const RgNormal *base);
+/* texture { ... }: a layer chain (top first). */
+RgTexture *bld_texture(Ev *ev, const Ast *block);
+RgInterior *bld_interior(Ev *ev, const Ast *block, const RgInterior *base);
+BldMaterial *bld_material(Ev *ev, const Ast *block);
+RgTexture *bld_tex_copy_layer(Ev *ev, const RgTexture *t);  /* one layer, next kept */
+RgTexture *bld_tex_copy_chain(Ev *ev, const RgTexture *t);
+RgTexture *bld_default_texture(Ev *ev);                     /* fresh copy of #default */
+int bld_color_item(Ev *ev, const Ast *it);    /* whether `it` starts a colour */
+RgColor bld_next_color(Ev *ev, EvCursor *c);  /* reads a colour (with a leading color kw) */
+/* A leading identifier or array element of that kind: consumed, its value in *out; else NULL
+ * and nothing consumed. */
+const Ast *bld_peek_value_of(Ev *ev, EvCursor *c, VKind kind, Value *out);
+/* A keyword naming a pattern (checker, bumps, gradient, ...). */
+int bld_is_pattern_kw(int kw);
+
+/* ---- bld_xform.c ---- */
+/* If `it` (just returned by ev_next) is translate/rotate/scale/matrix/transform, reads its
+ * operand and stores the transform in *out, returning 1; else returns 0. */
+int bld_xform_item(Ev *ev, EvCursor *c, const Ast *it, Xform *out);
+Xform *bld_transform_block(Ev *ev, const Ast *block);   /* transform { ... } */
+Xform *bld_xf_dup(Ev *ev, const Xform *t);
+/* *slot = t ∘ *slot (allocating when *slot is NULL = identity). */
+void bld_xf_apply(Ev *ev, Xform **slot, const Xform *t);
+void bld_xf_object(Ev *ev, RgObject *o, const Xform *t);
+RgTexture *bld_xf_texture(Ev *ev, const RgTexture *tex, const Xform *t);  /* copies */
+void bld_xf_light(RgLight *l, const Xform *t);
+RgPigment *bld_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t);   /* copies */
+RgNormal *bld_xf_normal(Ev *ev, const RgNormal *n, const Xform *t);      /* copies */
+
+/* ---- bld_scene.c ---- */
+void bld_camera(Ev *ev, const Ast *block, BldCamera *cam);
+RgLight *bld_light(Ev *ev, const Ast *block);
+void bld_resolve_camera(const BldCamera *in, RgCamera *out);
+
+/* ---- helpers (bld_scene.c) ---- */
+void *bld_alloc(Ev *ev, size_t n);
+/* "unexpected 'foo' in sphere" style error for any item. */
+_Noreturn void bld_unexpected(Ev *ev, const Ast *it, const char *where);
+/* Optional value after a flag keyword (hollow [bool], metallic [amount]): when the next item
+ * is an expression, reads it as a float; else returns dflt. */
+double bld_opt_float(Ev *ev, EvCursor *c, double dflt);
+void bld_warn_once(Ev *ev, unsigned bit, Span at, const char *msg);
+
+#endif

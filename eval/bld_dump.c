@@ -1,0 +1,278 @@
+/* bld_dump.c — stable text dump of a render graph (RgScene) for --dump-graph and the tests. */
+#include <stdio.h>
+#include <string.h>
+#include <math.h>
+#include "eval/eval.h"
+#include "eval/bld.h"
+
+static void num(FILE *o, double d)
+{
+    if (d == 0) d = 0;   /* no -0 */
+    if (fabs(d) < 5e-13) d = 0;
+    fprintf(o, "%.6g", d);
+}
+
+static void vec(FILE *o, V3 v)
+{
+    fputc('<', o);
+    num(o, v.x); fputs(", ", o);
+    num(o, v.y); fputs(", ", o);
+    num(o, v.z);
+    fputc('>', o);
+}
+
+static void rgb(FILE *o, RgColor c)
+{
+    fputc('<', o);
+    num(o, c.r); fputs(", ", o);
+    num(o, c.g); fputs(", ", o);
+    num(o, c.b);
+    fputc('>', o);
+}
+
+static void rgbft(FILE *o, RgColor c)
+{
+    fputc('<', o);
+    num(o, c.r); fputs(", ", o);
+    num(o, c.g); fputs(", ", o);
+    num(o, c.b); fputs(", ", o);
+    num(o, c.f); fputs(", ", o);
+    num(o, c.t);
+    fputc('>', o);
+}
+
+static void ind(FILE *o, int depth)
+{
+    for (int i = 0; i < depth; i++) fputs("  ", o);
+}
+
+static void xform(FILE *o, const Xform *t)
+{
+    if (!t || xf_is_identity(t)) return;
+    fputs(" xf [", o);
+    for (int i = 0; i < 3; i++) {
+        if (i) fputs(";", o);
+        for (int j = 0; j < 4; j++) {
+            fputc(' ', o);
+            num(o, t->m[i][j]);
+        }
+    }
+    fputs(" ]", o);
+}
+
+static int col_eq(RgColor a, RgColor b)
+{
+    return a.r == b.r && a.g == b.g && a.b == b.b && a.f == b.f && a.t == b.t;
+}
+
+/* Only the terms that differ from POV-Ray's defaults ("default" when none). */
+static void finish(FILE *o, const RgFinish *f)
+{
+    RgFinish d;
+    memset(&d, 0, sizeof d);
+    d.ambient = (RgColor){0.1, 0.1, 0.1, 0, 0};
+    d.diffuse = 0.6; d.brilliance = 1; d.phong_size = 40; d.roughness = 0.05;
+    d.reflection_falloff = 1; d.reflection_exponent = 1;
+    int any = 0;
+    fputs("finish", o);
+#define FTERM(cond, name, v) do { if (cond) { fprintf(o, " %s ", (name)); num(o, v); any = 1; } } while (0)
+    if (!col_eq(f->ambient, d.ambient)) { fputs(" ambient ", o); rgb(o, f->ambient); any = 1; }
+    if (!col_eq(f->emission, d.emission)) { fputs(" emission ", o); rgb(o, f->emission); any = 1; }
+    FTERM(f->diffuse != d.diffuse || f->diffuse_albedo, f->diffuse_albedo ? "diffuse albedo" : "diffuse", f->diffuse);
+    FTERM(f->diffuse_back != 0, "diffuse_back", f->diffuse_back);
+    FTERM(f->brilliance != 1, "brilliance", f->brilliance);
+    FTERM(f->crand != 0, "crand", f->crand);
+    FTERM(f->phong != 0 || f->phong_albedo, f->phong_albedo ? "phong albedo" : "phong", f->phong);
+    FTERM(f->phong_size != 40, "phong_size", f->phong_size);
+    FTERM(f->specular != 0 || f->specular_albedo, f->specular_albedo ? "specular albedo" : "specular", f->specular);
+    FTERM(f->roughness != 0.05, "roughness", f->roughness);
+    FTERM(f->metallic != 0, "metallic", f->metallic);
+    if (!col_eq(f->reflection_min, d.reflection_min) || !col_eq(f->reflection_max, d.reflection_max)) {
+        fputs(" reflection ", o); rgb(o, f->reflection_min);
+        fputs(" ", o); rgb(o, f->reflection_max);
+        any = 1;
+    }
+    FTERM(f->reflection_falloff != 1, "falloff", f->reflection_falloff);
+    FTERM(f->reflection_exponent != 1, "exponent", f->reflection_exponent);
+    if (f->reflection_fresnel) { fputs(" fresnel", o); any = 1; }
+    FTERM(f->reflection_metallic != 0, "reflection_metallic", f->reflection_metallic);
+    if (f->conserve_energy) { fputs(" conserve_energy", o); any = 1; }
+    FTERM(f->irid_amount != 0, "irid", f->irid_amount);
+    FTERM(f->irid_thickness != 0, "thickness", f->irid_thickness);
+    FTERM(f->irid_turbulence != 0, "turbulence", f->irid_turbulence);
+#undef FTERM
+    if (!any) fputs(" default", o);
+    fputc('\n', o);
+}
+
+static void texture(FILE *o, const char *what, const RgTexture *t, int depth)
+{
+    for (int layer = 0; t; t = t->next_layer, layer++) {
+        ind(o, depth);
+        fputs(what, o);
+        if (layer) fprintf(o, " layer %d", layer);
+        fputc('\n', o);
+        ind(o, depth + 1);
+        if (!t->pigment) fputs("pigment none\n", o);
+        else {
+            fputs("pigment ", o);
+            if (t->pigment->kind == RG_PIG_SOLID) rgbft(o, t->pigment->color);
+            else fputs("pattern", o);
+            xform(o, t->pigment->xf);
+            fputc('\n', o);
+        }
+        if (t->normal) {
+            ind(o, depth + 1);
+            fprintf(o, "normal %s ", t->normal->kind ? kw_name((KwId)t->normal->kind) : "none");
+            num(o, t->normal->amount);
+            xform(o, t->normal->xf);
+            fputc('\n', o);
+        }
+        ind(o, depth + 1);
+        if (t->finish) finish(o, t->finish);
+        else fputs("finish none\n", o);
+    }
+}
+
+static void interior(FILE *o, const RgInterior *in, int depth)
+{
+    ind(o, depth);
+    fputs("interior ior ", o);
+    num(o, in->ior);
+    if (in->caustics != 0) { fputs(" caustics ", o); num(o, in->caustics); }
+    if (in->dispersion != 1) { fputs(" dispersion ", o); num(o, in->dispersion); }
+    if (in->dispersion_samples != 7) { fputs(" dispersion_samples ", o); num(o, in->dispersion_samples); }
+    if (in->fade_distance != 0) { fputs(" fade_distance ", o); num(o, in->fade_distance); }
+    if (in->fade_power != 0) { fputs(" fade_power ", o); num(o, in->fade_power); }
+    if (in->fade_color.r != 0 || in->fade_color.g != 0 || in->fade_color.b != 0) {
+        fputs(" fade_color ", o);
+        rgb(o, in->fade_color);
+    }
+    fputc('\n', o);
+}
+
+static const char *kind_name(RgKind k)
+{
+    static const char *const n[RG__KIND_COUNT] = {
+        "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
+        "union", "merge", "intersection", "difference",
+    };
+    return (unsigned)k < RG__KIND_COUNT ? n[k] : "?";
+}
+
+static void object(FILE *o, const RgObject *ob, int depth)
+{
+    ind(o, depth);
+    fputs(kind_name(ob->kind), o);
+    switch (ob->kind) {
+    case RG_SPHERE:
+        fputs(" center ", o); vec(o, ob->u.sphere.center);
+        fputs(" radius ", o); num(o, ob->u.sphere.radius);
+        break;
+    case RG_BOX:
+        fputs(" ", o); vec(o, ob->u.box.lo); fputs(" ", o); vec(o, ob->u.box.hi);
+        break;
+    case RG_PLANE:
+        fputs(" normal ", o); vec(o, ob->u.plane.normal);
+        fputs(" dist ", o); num(o, ob->u.plane.dist);
+        break;
+    case RG_CYLINDER:
+        fputs(" ", o); vec(o, ob->u.cone.base); fputs(" ", o); vec(o, ob->u.cone.cap);
+        fputs(" radius ", o); num(o, ob->u.cone.base_r);
+        break;
+    case RG_CONE:
+        fputs(" ", o); vec(o, ob->u.cone.base); fputs(" ", o); num(o, ob->u.cone.base_r);
+        fputs(" ", o); vec(o, ob->u.cone.cap); fputs(" ", o); num(o, ob->u.cone.cap_r);
+        break;
+    case RG_DISC:
+        fputs(" center ", o); vec(o, ob->u.disc.center);
+        fputs(" normal ", o); vec(o, ob->u.disc.normal);
+        fputs(" radius ", o); num(o, ob->u.disc.radius);
+        fputs(" hole ", o); num(o, ob->u.disc.hole);
+        break;
+    case RG_QUADRIC: {
+        const double *q = &ob->u.quadric.a;
+        fputs(" [", o);
+        for (int i = 0; i < 10; i++) { fputc(' ', o); num(o, q[i]); }
+        fputs(" ]", o);
+        break;
+    }
+    case RG_TORUS:
+        fputs(" major ", o); num(o, ob->u.torus.major);
+        fputs(" minor ", o); num(o, ob->u.torus.minor);
+        break;
+    default:
+        fprintf(o, " (%d)", ob->nkids);
+        break;
+    }
+    static const struct { unsigned bit; const char *name; } flags[] = {
+        {RG_NO_SHADOW, "no_shadow"}, {RG_HOLLOW, "hollow"}, {RG_INVERSE, "inverse"},
+        {RG_OPEN, "open"}, {RG_NO_IMAGE, "no_image"}, {RG_NO_REFLECTION, "no_reflection"},
+        {RG_DOUBLE_ILLUMINATE, "double_illuminate"}, {RG_STURM, "sturm"},
+        {RG_HOLLOW_SET, "hollow_set"},
+    };
+    for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
+        if (ob->flags & flags[i].bit) fprintf(o, " %s", flags[i].name);
+    xform(o, ob->xf);
+    fputc('\n', o);
+    if (ob->tex) texture(o, "texture", ob->tex, depth + 1);
+    if (ob->interior_tex) texture(o, "interior_texture", ob->interior_tex, depth + 1);
+    if (ob->interior) interior(o, ob->interior, depth + 1);
+    if (ob->nclip) {
+        ind(o, depth + 1);
+        fputs("clipped_by\n", o);
+        for (int i = 0; i < ob->nclip; i++) object(o, ob->clip[i], depth + 2);
+    }
+    if (ob->nbound) {
+        ind(o, depth + 1);
+        fputs(ob->bound == ob->clip ? "bounded_by = clipped_by\n" : "bounded_by\n", o);
+        if (ob->bound != ob->clip)
+            for (int i = 0; i < ob->nbound; i++) object(o, ob->bound[i], depth + 2);
+    }
+    for (int i = 0; i < ob->nkids; i++) object(o, ob->kids[i], depth + 1);
+}
+
+static void light(FILE *o, const RgLight *l)
+{
+    static const char *const kinds[] = {"point", "spotlight", "parallel"};
+    fprintf(o, "light %s ", kinds[l->kind]);
+    vec(o, l->pos);
+    fputs(" color ", o);
+    rgb(o, l->color);
+    if (l->kind != RG_LIGHT_POINT) { fputs(" point_at ", o); vec(o, l->point_at); }
+    if (l->kind == RG_LIGHT_SPOT) {
+        fputs(" radius ", o); num(o, l->radius);
+        fputs(" falloff ", o); num(o, l->falloff);
+        fputs(" tightness ", o); num(o, l->tightness);
+    }
+    if (l->shadowless) fputs(" shadowless", o);
+    if (l->fade_distance != 0) { fputs(" fade_distance ", o); num(o, l->fade_distance); }
+    if (l->fade_power != 0) { fputs(" fade_power ", o); num(o, l->fade_power); }
+    if (!l->media_interaction) fputs(" media_interaction off", o);
+    if (l->media_attenuation) fputs(" media_attenuation on", o);
+    fputc('\n', o);
+}
+
+void bld_dump_scene(FILE *o, const RgScene *s)
+{
+    const RgCamera *c = &s->camera;
+    fprintf(o, "camera %s location ", c->kind == RG_CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+    vec(o, c->location);
+    fputs(" direction ", o); vec(o, c->direction);
+    fputs(" right ", o); vec(o, c->right);
+    fputs(" up ", o); vec(o, c->up);
+    fputc('\n', o);
+    const RgGlobals *g = &s->globals;
+    fprintf(o, "globals max_trace_level %d adc_bailout ", g->max_trace_level);
+    num(o, g->adc_bailout);
+    fputs(" ambient_light ", o); rgb(o, g->ambient_light);
+    if (g->assumed_gamma_set) { fputs(" assumed_gamma ", o); num(o, g->assumed_gamma); }
+    fprintf(o, " number_of_waves %d noise_generator %d", g->number_of_waves, g->noise_generator);
+    fputc('\n', o);
+    fputs("background ", o);
+    rgbft(o, s->background);
+    if (!s->background_set) fputs(" (default)", o);
+    fputc('\n', o);
+    for (int i = 0; i < s->nlights; i++) light(o, &s->lights[i]);
+    for (int i = 0; i < s->nobjects; i++) object(o, s->objects[i], 0);
+}

@@ -1,0 +1,580 @@
+/* bld_scene.c — camera (POV-Ray 3.7 rules), light_source, global_settings, background, and the
+ * builder entry points (bld_init, bld_toplevel, bld_block_value, bld_finish). */
+#include <math.h>
+#include <string.h>
+#include "eval/bld.h"
+
+/* ---- helpers ---------------------------------------------------------------------------- */
+
+void *bld_alloc(Ev *ev, size_t n)
+{
+    return arena_alloc(ev->arena, n ? n : 1);
+}
+
+_Noreturn void bld_unexpected(Ev *ev, const Ast *it, const char *where)
+{
+    switch (it->kind) {
+    case A_KW:
+    case A_BLOCK:
+        ev_error(ev, it->span, "unexpected '%s' in %s", kw_name(it->op), where);
+    case A_BRACKET:
+        ev_error(ev, it->span, "unexpected '[' in %s", where);
+    default:
+        ev_error(ev, it->span, "unexpected expression in %s", where);
+    }
+}
+
+double bld_opt_float(Ev *ev, EvCursor *c, double dflt)
+{
+    const Ast *p = ev_peek(ev, c);
+    if (p && ev_is_expr(p)) return ev_next_float(ev, c);
+    return dflt;
+}
+
+void bld_warn_once(Ev *ev, unsigned bit, Span at, const char *msg)
+{
+    if (ev->bld->warned & bit) return;
+    ev->bld->warned |= bit;
+    ev_warning(ev, at, "%s", msg);
+}
+
+/* ---- camera ----------------------------------------------------------------------------- */
+
+static void camera_defaults(BldCamera *c)
+{
+    /* POV-Ray 3.7's Camera::Init: right is 1.33*x whatever the image aspect ratio (measured
+     * with the oracle: a 200x100 render of a sphere without a camera is 1.33:2 squashed). */
+    c->type = BLD_CAM_PERSPECTIVE;
+    c->location = v3(0, 0, 0);
+    c->direction = v3(0, 0, 1);
+    c->up = v3(0, 1, 0);
+    c->right = v3(1.33, 0, 0);
+    c->sky = v3(0, 1, 0);
+    c->look_at = v3(0, 0, 1);
+    c->angle = 90;
+}
+
+static void camera_transform(BldCamera *c, const Xform *t)
+{
+    /* POV-Ray moves location as a point and direction/up/right as directions (sky and look_at
+     * are not transformed: they were already used). */
+    c->location = xf_point(t, c->location);
+    c->direction = xf_dir(t, c->direction);
+    c->up = xf_dir(t, c->up);
+    c->right = xf_dir(t, c->right);
+}
+
+/* look_at P (see below): turns direction/right/up keeping their lengths and handedness. */
+static void apply_look_at(Ev *ev, BldCamera *cam, V3 look_at, Span at, int warn)
+{
+    double dlen = v3_len(cam->direction), ulen = v3_len(cam->up), rlen = v3_len(cam->right);
+    double hand = v3_dot(v3_cross(cam->up, cam->direction), cam->right);
+    V3 d = v3_sub(look_at, cam->location);
+    if (v3_dot(d, d) < 1e-10)
+        ev_error(ev, at, "camera location and look_at must be different");
+    d = v3_norm(d);
+    V3 r = v3_cross(cam->sky, d);
+    if (fabs(r.x) < 1e-10 && fabs(r.y) < 1e-10 && fabs(r.z) < 1e-10) {
+        if (warn)
+            ev_warning(ev, at, "camera view direction and sky are parallel: "
+                       "keeping the given right vector");
+        r = cam->right;
+    }
+    r = v3_norm(r);
+    V3 u = v3_cross(d, r);
+    cam->direction = v3_scale(d, dlen);
+    cam->right = v3_scale(r, hand > 0 ? rlen : -rlen);
+    cam->up = v3_scale(u, ulen);
+    cam->look_at = look_at;
+}
+
+/* Orthographic without its own up/right: the view the perspective camera has in the plane
+ * through look_at. */
+static void ortho_resize(BldCamera *cam)
+{
+    double k1 = v3_len(v3_sub(cam->look_at, cam->location)), k2 = v3_len(cam->direction);
+    if (k1 > 1e-10 && k2 > 1e-10) {
+        cam->right = v3_scale(cam->right, k1 / k2);
+        cam->up = v3_scale(cam->up, k1 / k2);
+    }
+}
+
+static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at);
+
+/* #version < 3.5: POV-Ray applies camera items immediately, in the order written (angle
+ * uses the right vector given so far, look_at the vectors given so far, transforms move
+ * what exists; orthographic resizes right/up at once). */
+static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
+{
+    const Ast *it;
+    Xform step;
+    while ((it = ev_next(ev, c))) {
+        if (bld_xform_item(ev, c, it, &step)) {
+            camera_transform(cam, &step);
+            continue;
+        }
+        if (it->kind == A_BLOCK && it->op == K_normal) {
+            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+            continue;
+        }
+        if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
+        switch (it->op) {
+        case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; break;
+        case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; ortho_resize(cam); break;
+        case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
+        case K_spherical: case K_cylinder: case K_mesh_camera:
+            ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
+        case K_location: cam->location = ev_next_vector(ev, c); break;
+        case K_direction: cam->direction = ev_next_vector(ev, c); break;
+        case K_up: cam->up = ev_next_vector(ev, c); break;
+        case K_right: cam->right = ev_next_vector(ev, c); break;
+        case K_sky: cam->sky = ev_next_vector(ev, c); break;
+        case K_look_at: {
+            V3 p = ev_next_vector(ev, c);
+            apply_look_at(ev, cam, p, c->last, 0);
+            break;
+        }
+        case K_angle: {
+            double a = ev_next_float(ev, c);
+            if (a < 0) ev_error(ev, it->span, "camera angle must not be negative");
+            if (cam->type == BLD_CAM_PERSPECTIVE) {
+                if (a >= 180) ev_error(ev, it->span, "camera angle must be smaller than 180 degrees");
+                double dl = 0.5 * v3_len(cam->right) / tan(a * (3.14159265358979323846 / 360.0));
+                cam->direction = v3_scale(v3_norm(cam->direction), dl);
+            }
+            cam->angle = a;
+            break;
+        }
+        case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
+        case K_variance: {
+            ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
+                       kw_name(it->op));
+            const Ast *q;
+            while ((q = ev_peek(ev, c)) && ev_is_expr(q)) {
+                Value skip;
+                ev_next(ev, c);
+                ev_eval(ev, q, &skip);
+            }
+            break;
+        }
+        default: bld_unexpected(ev, it, "camera");
+        }
+    }
+    perpendicular_check(ev, cam, block->span);
+}
+
+/* camera { [CAMERA_IDENT TRANSFORMS...] | [perspective|orthographic] CAMERA_ITEMS... }
+ *
+ * POV-Ray 3.7 (#version >= 3.5) applies the items in a fixed order whatever their order in the
+ * block (the last value of each item wins):
+ *   1. right, up, direction, sky, location take their values (else the defaults: a camera
+ *      block starts from the default camera, location 0, direction z, up y, right 1.33*x,
+ *      sky y, look_at z; a later camera block replaces an earlier one);
+ *   2. angle A (perspective/orthographic, 0 < A < 180):
+ *        direction = normalize(direction) * (0.5 * |right| / tan(A/2));
+ *   3. look_at P:
+ *        handedness = sign of (up x direction) . right  (> 0: left-handed, the default)
+ *        direction = normalize(P - location) * |direction|
+ *        right = normalize(sky x direction) * |right| * (handedness > 0 ? 1 : -1)
+ *        up = normalize(direction) x normalize(right) * |up|
+ *      (when sky is parallel to the view direction the given right is kept, with a warning);
+ *   4. orthographic without up and right given, or with angle: right and up are scaled by
+ *      |look_at - location| / |direction| so the view covers what the perspective camera
+ *      would show in the look_at plane;
+ *   5. the transforms (all of them, composed in order) move location (point) and direction,
+ *      up, right (directions).
+ * `camera { CameraIdent ... }` takes only transforms, applied to the copy.
+ * With #version < 3.5 the items apply immediately in order instead (camera_legacy). */
+void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
+{
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    Xform acc, step;
+    xf_identity(&acc);
+    Value cv;
+    if (bld_peek_value_of(ev, &c, V_CAMERA, &cv)) {
+        *cam = *(const BldCamera *)cv.u.p;
+        if (ev->scene->globals.version < 3.5) {
+            camera_legacy(ev, &c, block, cam);
+            return;
+        }
+        const Ast *it;
+        while ((it = ev_next(ev, &c))) {
+            if (!bld_xform_item(ev, &c, it, &step))
+                ev_error(ev, it->span, "only transforms may follow a camera identifier");
+            xf_compose(&acc, &acc, &step);
+        }
+        camera_transform(cam, &acc);
+        return;
+    }
+    if (ev->scene->globals.version < 3.5) {
+        camera_legacy(ev, &c, block, cam);
+        return;
+    }
+    int had_up = 0, had_right = 0, had_angle = 0, had_look_at = 0;
+    double angle = cam->angle;
+    Span angle_at = block->span, look_at_span = block->span;
+    V3 look_at = cam->look_at;
+    const Ast *it;
+    while ((it = ev_next(ev, &c))) {
+        if (bld_xform_item(ev, &c, it, &step)) {
+            xf_compose(&acc, &acc, &step);
+            continue;
+        }
+        if (it->kind == A_BLOCK && it->op == K_normal) {
+            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+            continue;
+        }
+        if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
+        switch (it->op) {
+        case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; break;
+        case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; break;
+        case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
+        case K_spherical: case K_cylinder: case K_mesh_camera:
+            ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
+        case K_location: cam->location = ev_next_vector(ev, &c); break;
+        case K_direction: cam->direction = ev_next_vector(ev, &c); break;
+        case K_up: cam->up = ev_next_vector(ev, &c); had_up = 1; break;
+        case K_right: cam->right = ev_next_vector(ev, &c); had_right = 1; break;
+        case K_sky: cam->sky = ev_next_vector(ev, &c); break;
+        case K_look_at:
+            look_at = ev_next_vector(ev, &c);
+            look_at_span = c.last;
+            had_look_at = 1;
+            break;
+        case K_angle:
+            angle_at = it->span;
+            if (cam->type == BLD_CAM_ORTHOGRAPHIC) angle = bld_opt_float(ev, &c, 0);
+            else angle = ev_next_float(ev, &c);
+            if (angle < 0) ev_error(ev, angle_at, "camera angle must not be negative");
+            had_angle = 1;
+            break;
+        case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
+        case K_variance: {
+            ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
+                       kw_name(it->op));
+            const Ast *q;
+            while ((q = ev_peek(ev, &c)) && ev_is_expr(q)) {
+                Value skip;
+                ev_next(ev, &c);
+                ev_eval(ev, q, &skip);
+            }
+            break;
+        }
+        default: bld_unexpected(ev, it, "camera");
+        }
+    }
+    if (had_angle) {
+        if (angle >= 180) ev_error(ev, angle_at, "camera angle must be smaller than 180 degrees");
+        if (angle > 0) {
+            double dl = 0.5 * v3_len(cam->right) / tan(angle * (3.14159265358979323846 / 360.0));
+            cam->direction = v3_scale(v3_norm(cam->direction), dl);
+        }
+        cam->angle = angle;
+    }
+    if (had_look_at) apply_look_at(ev, cam, look_at, look_at_span, 1);
+    if (cam->type == BLD_CAM_ORTHOGRAPHIC && ((!had_up && !had_right) || had_angle))
+        ortho_resize(cam);
+    camera_transform(cam, &acc);
+    perpendicular_check(ev, cam, block->span);
+}
+
+static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at)
+{
+    double k1 = v3_dot(cam->right, cam->up), k2 = v3_dot(cam->right, cam->direction),
+           k3 = v3_dot(cam->up, cam->direction);
+    if (fabs(k1) > 1e-10 || fabs(k2) > 1e-10 || fabs(k3) > 1e-10)
+        ev_warning(ev, at, "camera vectors are not perpendicular "
+                   "(making look_at the last item may help)");
+}
+
+void bld_resolve_camera(const BldCamera *in, RgCamera *out)
+{
+    out->kind = in->type == BLD_CAM_ORTHOGRAPHIC ? RG_CAM_ORTHOGRAPHIC : RG_CAM_PERSPECTIVE;
+    out->location = in->location;
+    out->direction = in->direction;
+    out->right = in->right;
+    out->up = in->up;
+}
+
+/* ---- light_source ------------------------------------------------------------------------ */
+
+/* light_source { <Location>, COLOR [spotlight | parallel | shadowless] [point_at V]
+ *   [radius F] [falloff F] [tightness F] [fade_distance F] [fade_power F]
+ *   [media_interaction B] [media_attenuation B] [area_light ...] [looks_like {}] TRANSFORMS }
+ * Spotlight defaults (set by `spotlight`): radius 30, falloff 45, tightness 0; point_at 0.
+ * radius/falloff/tightness need spotlight first, point_at needs spotlight or parallel
+ * (as in POV-Ray, where they are errors on a standard light source). */
+RgLight *bld_light(Ev *ev, const Ast *block)
+{
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    RgLight *l = bld_alloc(ev, sizeof *l);
+    Value iv;
+    if (bld_peek_value_of(ev, &c, V_LIGHT, &iv)) {
+        *l = *(const RgLight *)iv.u.p;
+    } else {
+        l->kind = RG_LIGHT_POINT;
+        l->pos = ev_next_vector(ev, &c);
+        RgColor col = bld_next_color(ev, &c);
+        l->color = (RgColor){col.r, col.g, col.b, 0, 0};
+        l->media_interaction = 1;
+    }
+    l->span = block->span;
+    int parallel = l->kind == RG_LIGHT_PARALLEL, spot = l->kind == RG_LIGHT_SPOT;
+    const Ast *it;
+    Xform xf;
+    while ((it = ev_next(ev, &c))) {
+        if (bld_xform_item(ev, &c, it, &xf)) { bld_xf_light(l, &xf); continue; }
+        if (it->kind == A_BLOCK) {
+            switch (it->op) {
+            case K_looks_like:
+                bld_warn_once(ev, BLD_WARN_LOOKS_LIKE, it->span, "looks_like is not rendered yet (ignored)");
+                continue;
+            case K_projected_through:
+                ev_warning(ev, it->span, "projected_through is not supported yet (ignored)");
+                continue;
+            case K_photons:
+                bld_warn_once(ev, BLD_WARN_PHOTONS, it->span, "photons are not supported (ignored)");
+                continue;
+            default: bld_unexpected(ev, it, "light_source");
+            }
+        }
+        if (it->kind != A_KW) bld_unexpected(ev, it, "light_source");
+        switch (it->op) {
+        case K_spotlight:
+            if (parallel) ev_error(ev, it->span, "parallel spotlights are not supported yet");
+            spot = 1;
+            l->kind = RG_LIGHT_SPOT;
+            l->radius = 30;
+            l->falloff = 45;
+            l->tightness = 0;
+            break;
+        case K_parallel:
+            if (spot) ev_error(ev, it->span, "parallel spotlights are not supported yet");
+            parallel = 1;
+            l->kind = RG_LIGHT_PARALLEL;
+            break;
+        case K_cylinder:
+            ev_error(ev, it->span, "cylinder light sources are not supported yet");
+        case K_point_at:
+            if (!spot && !parallel)
+                ev_error(ev, it->span, "'point_at' needs spotlight or parallel before it");
+            l->point_at = ev_next_vector(ev, &c);
+            break;
+        case K_radius: case K_falloff: case K_tightness: {
+            if (!spot) ev_error(ev, it->span, "'%s' needs spotlight before it", kw_name(it->op));
+            double v = ev_next_float(ev, &c);
+            if (it->op == K_radius) l->radius = v;
+            else if (it->op == K_falloff) l->falloff = v;
+            else l->tightness = v;
+            break;
+        }
+        case K_shadowless: l->shadowless = 1; break;
+        case K_fade_distance: l->fade_distance = ev_next_float(ev, &c); break;
+        case K_fade_power: l->fade_power = ev_next_float(ev, &c); break;
+        case K_media_interaction: l->media_interaction = bld_opt_float(ev, &c, 1) != 0; break;
+        case K_media_attenuation: l->media_attenuation = bld_opt_float(ev, &c, 1) != 0; break;
+        case K_area_light:
+            (void)ev_next_vector(ev, &c);
+            (void)ev_next_vector(ev, &c);
+            (void)ev_next_float(ev, &c);
+            (void)ev_next_float(ev, &c);
+            bld_warn_once(ev, BLD_WARN_AREA, it->span, "area_light is rendered as a point light for now");
+            break;
+        case K_adaptive: (void)ev_next_float(ev, &c); break;
+        case K_jitter: case K_circular: case K_orient: break;
+        case K_area_illumination: (void)bld_opt_float(ev, &c, 1); break;
+        default: bld_unexpected(ev, it, "light_source");
+        }
+    }
+    return l;
+}
+
+/* ---- global_settings, background ----------------------------------------------------------- */
+
+static void global_settings(Ev *ev, const Ast *block)
+{
+    RgGlobals *g = &ev->scene->globals;
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    const Ast *it;
+    while ((it = ev_next(ev, &c))) {
+        if (it->kind == A_BLOCK && (it->op == K_radiosity || it->op == K_photons
+                                    || it->op == K_subsurface)) {
+            ev_warning(ev, it->span, "'%s' in global_settings is not supported (ignored)",
+                       kw_name(it->op));
+            continue;
+        }
+        if (it->kind != A_KW) bld_unexpected(ev, it, "global_settings");
+        switch (it->op) {
+        case K_max_trace_level: {   /* POV-Ray: at least 1, at most 256 (with a warning) */
+            int n = (int)ev_next_float(ev, &c);
+            if (n < 1) n = 1;
+            if (n > 256) {
+                ev_warning(ev, c.last, "max_trace_level %d is more than the maximum 256: using 256", n);
+                n = 256;
+            }
+            g->max_trace_level = n;
+            break;
+        }
+        case K_adc_bailout: g->adc_bailout = ev_next_float(ev, &c); break;
+        case K_ambient_light: {
+            RgColor a = bld_next_color(ev, &c);
+            g->ambient_light = (RgColor){a.r, a.g, a.b, 0, 0};
+            break;
+        }
+        case K_assumed_gamma: {
+            const Ast *p = ev_peek(ev, &c);
+            if (p && p->kind == A_KW && p->op == K_srgb) {
+                ev_next(ev, &c);
+                g->assumed_gamma = 2.2;       /* sRGB: approximated by 2.2 */
+            } else {
+                g->assumed_gamma = ev_next_float(ev, &c);
+            }
+            g->assumed_gamma_set = 1;
+            break;
+        }
+        case K_number_of_waves: {
+            int n = (int)ev_next_float(ev, &c);
+            if (n <= 0) {
+                ev_warning(ev, c.last, "number_of_waves must be greater than 0: changed to 1");
+                n = 1;
+            }
+            g->number_of_waves = n;
+            break;
+        }
+        case K_noise_generator: {
+            int n = (int)ev_next_float(ev, &c);
+            if (n < 1 || n > 3)
+                ev_error(ev, c.last, "noise_generator must be 1, 2 or 3");
+            g->noise_generator = n;
+            break;
+        }
+        case K_max_intersections: g->max_intersections = ev_next_float(ev, &c); break;
+        case K_mm_per_unit: (void)ev_next_float(ev, &c); break;
+        case K_hf_gray_16: (void)bld_opt_float(ev, &c, 1); break;
+        case K_irid_wavelength: (void)bld_next_color(ev, &c); break;
+        case K_charset: {
+            const Ast *p = ev_next(ev, &c);
+            if (!p || p->kind != A_KW || (p->op != K_ascii && p->op != K_utf8 && p->op != K_sys))
+                ev_error(ev, p ? p->span : it->span, "charset must be ascii, utf8 or sys");
+            break;
+        }
+        default: bld_unexpected(ev, it, "global_settings");
+        }
+    }
+}
+
+static void background(Ev *ev, const Ast *block)
+{
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    RgColor col = bld_next_color(ev, &c);
+    const Ast *it = ev_next(ev, &c);
+    if (it) bld_unexpected(ev, it, "background");
+    ev->scene->background = col;
+    ev->scene->background_set = 1;
+}
+
+/* ---- entry points ------------------------------------------------------------------------- */
+
+void bld_init(Ev *ev)
+{
+    if (!ev->scene) ev->scene = arena_alloc(ev->arena, sizeof *ev->scene);
+    ev->bld = arena_alloc(ev->arena, sizeof *ev->bld);
+    BldState *b = ev->bld;
+    RgTexture *t = arena_alloc(ev->arena, sizeof *t);
+    RgPigment *p = arena_alloc(ev->arena, sizeof *p);
+    p->kind = RG_PIG_SOLID;                    /* black */
+    t->pigment = p;
+    t->finish = bld_new_finish(ev, NULL);
+    b->def_tex = t;
+    camera_defaults(&b->cam);
+
+    RgScene *s = ev->scene;
+    RgGlobals *g = &s->globals;
+    g->max_trace_level = 5;
+    g->adc_bailout = 1.0 / 255.0;
+    g->ambient_light = (RgColor){1, 1, 1, 0, 0};
+    g->assumed_gamma = 0;
+    g->assumed_gamma_set = 0;
+    if (g->version == 0) g->version = 3.7;
+    g->max_intersections = 64;
+    g->number_of_waves = 10;
+    g->noise_generator = 2;
+    s->background = (RgColor){0, 0, 0, 0, 1};  /* 3.7: black, fully transparent (alpha) */
+    s->background_set = 0;
+    bld_resolve_camera(&b->cam, &s->camera);
+}
+
+void bld_toplevel(Ev *ev, const Ast *block)
+{
+    if (block->kind != A_BLOCK) bld_unexpected(ev, block, "the scene");
+    switch (block->op) {
+    case K_camera:
+        /* every camera block starts from the default camera (checked with the oracle: a
+         * second `camera { angle 50 }` does not keep the first one's location) */
+        camera_defaults(&ev->bld->cam);
+        bld_camera(ev, block, &ev->bld->cam);
+        ev->bld->cam_given = 1;
+        return;
+    case K_global_settings: global_settings(ev, block); return;
+    case K_default:   /* old syntax, still accepted by POV-Ray 3.7 */
+        ev_warning(ev, block->span, "'default' should be '#default'");
+        bld_default(ev, block);
+        return;
+    case K_background: background(ev, block); return;
+    case K_sky_sphere: case K_fog: case K_rainbow: case K_media:
+        ev_error(ev, block->span, "%s is not supported yet", kw_name(block->op));
+    default: break;
+    }
+    if (!bld_is_object_kw(block->op))
+        ev_error(ev, block->span, "expected an object or a directive, not '%s'", kw_name(block->op));
+    Value v;
+    bld_object_value(ev, block, &v);
+    if (v.kind == V_LIGHT) bld_place_light(ev, (RgLight *)v.u.p);
+    else bld_place_object(ev, v.u.obj);
+}
+
+void bld_block_value(Ev *ev, const Ast *block, Value *out)
+{
+    memset(out, 0, sizeof *out);
+    if (block->kind != A_BLOCK) bld_unexpected(ev, block, "a value");
+    if (bld_is_object_kw(block->op)) {
+        bld_object_value(ev, block, out);
+        return;
+    }
+    switch (block->op) {
+    case K_pigment: out->kind = V_PIGMENT; out->u.pig = bld_pigment(ev, block, NULL); return;
+    case K_normal: out->kind = V_NORMAL; out->u.nrm = bld_normal(ev, block, NULL); return;
+    case K_finish: out->kind = V_FINISH; out->u.fin = bld_finish_block(ev, block, NULL); return;
+    case K_texture: out->kind = V_TEXTURE; out->u.tex = bld_texture(ev, block); return;
+    case K_interior: out->kind = V_INTERIOR; out->u.inter = bld_interior(ev, block, NULL); return;
+    case K_material: out->kind = V_MATERIAL; out->u.p = bld_material(ev, block); return;
+    case K_transform: out->kind = V_TRANSFORM; out->u.xf = bld_transform_block(ev, block); return;
+    case K_camera: {
+        BldCamera *cam = bld_alloc(ev, sizeof *cam);
+        camera_defaults(cam);
+        bld_camera(ev, block, cam);
+        out->kind = V_CAMERA;
+        out->u.p = cam;
+        return;
+    }
+    case K_color_map: case K_colour_map: case K_pigment_map: case K_normal_map:
+    case K_slope_map: case K_texture_map: case K_material_map: case K_density_map:
+    case K_media: case K_density: case K_spline: case K_fog: case K_sky_sphere: case K_rainbow:
+        /* kept unevaluated until the features that use them exist (textures issue) */
+        out->kind = V_BUILDER;
+        out->n = block->op;
+        out->u.p = (void *)block;
+        return;
+    default:
+        ev_error(ev, block->span, "'%s' cannot be used as a value", kw_name(block->op));
+    }
+}
+
+void bld_finish(Ev *ev)
+{
+    bld_resolve_camera(&ev->bld->cam, &ev->scene->camera);
+}

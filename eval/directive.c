@@ -1,0 +1,258 @@
+/* directive.c — running directives met in item streams: #declare/#local, #undef, #if, #ifdef,
+ * #while, #for, #switch, #break, #macro, #include, #version, #debug/#warning/#error, #default. */
+#include <string.h>
+#include <stdlib.h>
+#include <errno.h>
+#include <math.h>
+#include "eval/evcore.h"
+#include "parser/parse.h"
+
+/* slot: where the body pointer lives in the AST (so a lone node can be pushed as a list) */
+static void push_list(Ev *ev, EvCursor *c, Ast *const *slot, int kind, const Ast *node, int aux)
+{
+    const Ast *list = slot ? *slot : NULL;
+    if (!list) return;
+    if (list->kind == A_LIST)
+        ev_cursor_push(ev, c, (const Ast *const *)list->kids, list->nkids, kind, node, aux);
+    else   /* a single node (e.g. an #elseif A_IF) */
+        ev_cursor_push(ev, c, (const Ast *const *)slot, 1, kind, node, aux);
+}
+
+/* #declare / #local: target = value */
+void ev_do_declare(Ev *ev, const Ast *n)
+{
+    const Ast *target = n->kids[0], *val = n->kids[1];
+    Value v;
+    if (val->kind != A_LIST && (ev_is_expr(val) || val->kind == A_IF || val->kind == A_IFDEF ||
+                                val->kind == A_SWITCH || val->kind == A_INCLUDE)) {
+        /* the common case: one expression (or a directive yielding one value) */
+        ev_eval(ev, val, &v);
+        goto assign;
+    }
+    EvCursor c;
+    c.depth = 0;
+    c.block = val->span;
+    c.last = val->span;
+    if (val->kind == A_LIST)
+        ev_cursor_push(ev, &c, (const Ast *const *)val->kids, val->nkids, LV_LIST, NULL, 0);
+    else
+        ev_cursor_push(ev, &c, (const Ast *const *)&n->kids[1], 1, LV_LIST, NULL, 0);
+    ev_next_value(ev, &c, &v);
+    const Ast *extra = ev_next(ev, &c);
+    if (extra) {
+        if (extra->kind == A_KW || extra->kind == A_BLOCK)
+            ev_error(ev, extra->span, "unexpected '%s' after the value of %s",
+                     kw_name((KwId)extra->op), n->op ? "#local" : "#declare");
+        ev_error(ev, extra->span, "unexpected item after the value of %s",
+                 n->op ? "#local" : "#declare");
+    }
+assign:
+    if (v.kind == V_NONE) ev_error(ev, val->span, "nothing to declare");
+    if (target->kind == A_IDENT) {
+        Sym *old = n->op == 1 ? evs_find_in(&ev->core->frames[ev->core->nframes - 1], target->str)
+                              : evs_find(ev, target->str);
+        if (old && evs_value(old)->kind == V_FUNCTION)   /* as POV-Ray */
+            ev_error(ev, target->span, "redeclaring a function is not allowed (#undef '%s' first)",
+                     target->str);
+        ev_declare(ev, target->str, &v, n->op == 1);
+        const Ast *flags = n->nkids > 2 ? n->kids[2] : NULL;
+        if (flags && flags->nkids) {   /* `deprecated [once] ["message"]` */
+            Sym *s = evs_find(ev, target->str);
+            int depr = 0, once = 0;
+            const char *msg = "";
+            for (uint32_t i = 0; i < flags->nkids; i++) {
+                const Ast *f = flags->kids[i];
+                if (f->kind == A_KW && f->op == K_deprecated) depr = 1;
+                else if (f->kind == A_KW && f->op == K_once) once = 1;
+                else if (f->kind == A_STR) msg = f->str ? f->str : "";
+                else ev_error(ev, f->span, "expected 'deprecated', 'once' or a message");
+            }
+            if (s && depr) {
+                s->deprecated = arena_strdup(ev->arena, msg);
+                s->depr_once = once;
+                s->depr_warned = 0;
+                ev->core->any_deprecated = 1;
+            }
+        }
+        return;
+    }
+    if (target->kind == A_INDEX) {
+        Value tmp;
+        Value *slot = ev_index_slot(ev, target, &tmp);
+        ev_value_copy(ev, slot, &v);
+        return;
+    }
+    ev_error(ev, target->span, "cannot declare this");
+}
+
+Ast *ev_include_ast(Ev *ev, const Ast *n, uint32_t *file_out)
+{
+    EvCore *core = ev->core;
+    const char *name = ev_string(ev, n->kids[0]);
+    const SrcFile *from = n->span.file != SRC_NONE ? src_get(ev->src, n->span.file) : NULL;
+    char *path = src_find(ev->src, name, from ? from->path : NULL);
+    if (!path) ev_error(ev, n->kids[0]->span, "cannot find include file \"%s\"", name);
+    uint32_t id;
+    if (src_load(ev->src, path, &id) != 0) {
+        int e = errno;
+        free(path);
+        ev_error(ev, n->kids[0]->span, "cannot read include file \"%s\": %s", name, strerror(e));
+    }
+    free(path);
+    *file_out = id;
+    for (int i = 0; i < core->ninc; i++)
+        if (core->inc[i].file == id) return core->inc[i].ast;
+    Ast *ast = NULL;
+    diag_push_trail(ev->diag, n->span, "included from here");
+    PrsStatus st = prs_parse(ev->arena, ev->src, ev->diag, id, &ast);
+    diag_pop_trail(ev->diag);
+    if (st != PRS_OK || !ast) {
+        if (st == PRS_INCOMPLETE)
+            ev_error(ev, n->span, "include file \"%s\" ends inside a block or directive", name);
+        ev_abort(ev);
+    }
+    if (core->ninc == core->capinc) {
+        core->capinc = core->capinc ? core->capinc * 2 : 16;
+        __typeof__(core->inc) ni = realloc(core->inc, sizeof(*core->inc) * (size_t)core->capinc);
+        if (!ni) abort();
+        core->inc = ni;
+    }
+    core->inc[core->ninc].file = id;
+    core->inc[core->ninc].ast = ast;
+    core->ninc++;
+    return ast;
+}
+
+static int ifdef_test(Ev *ev, const Ast *t)
+{
+    if (t->kind == A_IDENT) return ev_lookup(ev, t->str) != NULL;
+    if (t->kind == A_INDEX) {
+        const Ast *b = t;
+        while (b->kind == A_INDEX) b = b->kids[0];
+        if (b->kind == A_IDENT && !ev_lookup(ev, b->str)) return 0;
+        Value tmp;
+        return ev_index_slot(ev, t, &tmp)->kind != V_NONE;
+    }
+    if (t->kind == A_CONST || t->kind == A_KW) return 1;
+    ev_error(ev, t->span, "#ifdef needs an identifier");
+}
+
+static int case_matches(Ev *ev, const Ast *cl, double v)
+{
+    if (cl->kind != A_CASE) ev_error(ev, cl->span, "expected #case, #range or #else");
+    if (cl->op == 0) return fabs(ev_float(ev, cl->kids[0]) - v) < 1e-10;
+    if (cl->op == 1) {
+        double lo = ev_float(ev, cl->kids[0]), hi = ev_float(ev, cl->kids[1]);
+        return lo <= v && v <= hi;
+    }
+    return 1;
+}
+
+static void message(Ev *ev, const Ast *n)
+{
+    Value v;
+    ev_eval(ev, n->kids[0], &v);
+    if (v.kind != V_STRING)
+        ev_error(ev, n->kids[0]->span, "#%s needs a string, not %s", dir_name((DirId)n->op),
+                 ev_value_desc(&v));
+    if (n->op == D_debug) {
+        if (!ev->opt.quiet && ev->opt.debug_out) {
+            fwrite(v.u.s->s, 1, v.u.s->len, ev->opt.debug_out);
+            fflush(ev->opt.debug_out);
+        }
+    } else if (n->op == D_warning) {
+        ev_warning(ev, n->span, "%s", v.u.s->s);
+    } else {
+        ev_error(ev, n->span, "%s", v.u.s->s);
+    }
+}
+
+int ev_is_directive(const Ast *n)
+{
+    return n->kind >= A_DECLARE && n->kind <= A_DIRECTIVE;
+}
+
+void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
+{
+    EvCore *core = ev->core;
+    switch (n->kind) {
+    case A_DECLARE: ev_do_declare(ev, n); return;
+    case A_UNDEF:
+        if (!evs_undef(ev, n->str))
+            ev_warning(ev, n->span, "#undef of '%s', which is not defined", n->str);
+        return;
+    case A_IF: {
+        Ast *const *br = ev_bool(ev, n->kids[0]) ? &n->kids[1] : (n->nkids > 2 ? &n->kids[2] : NULL);
+        push_list(ev, c, br, LV_LIST, n, 0);
+        return;
+    }
+    case A_IFDEF: {
+        int d = ifdef_test(ev, n->kids[0]);
+        if (n->op == 1) d = !d;
+        Ast *const *br = d ? &n->kids[1] : (n->nkids > 2 ? &n->kids[2] : NULL);
+        push_list(ev, c, br, LV_LIST, n, 0);
+        return;
+    }
+    case A_WHILE:
+        if (ev_bool(ev, n->kids[0])) push_list(ev, c, &n->kids[1], LV_WHILE, n, 0);
+        return;
+    case A_FOR: {
+        double from = ev_float(ev, n->kids[0]);
+        double to = ev_float(ev, n->kids[1]);
+        double step = n->kids[2] ? ev_float(ev, n->kids[2]) : 1.0;
+        if (step == 0) ev_error(ev, n->kids[2]->span, "#for step must not be 0");
+        Value v;
+        ev_set_float(&v, from);
+        ev_declare(ev, n->str, &v, 1);
+        if (step > 0 ? from <= to : from >= to) push_list(ev, c, &n->kids[3], LV_FOR, n, 0);
+        return;
+    }
+    case A_SWITCH: {
+        double v = ev_float(ev, n->kids[0]);
+        for (uint32_t k = 1; k < n->nkids; k++) {
+            const Ast *cl = n->kids[k];
+            if (!case_matches(ev, cl, v)) continue;
+            Ast *const *body = cl->op == 0 ? &cl->kids[1] : cl->op == 1 ? &cl->kids[2] : &cl->kids[0];
+            push_list(ev, c, body, LV_SWITCH, n, (int)k);
+            return;
+        }
+        return;
+    }
+    case A_CASE: ev_error(ev, n->span, "#case, #range or #else outside #switch");
+    case A_BREAK:
+        for (int i = c->depth - 1; i >= 0; i--) {
+            int k = c->lv[i].kind;
+            if (k == LV_WHILE || k == LV_FOR || k == LV_SWITCH || k == LV_MACRO) {
+                core->breaking = 1;
+                return;
+            }
+            if (k == LV_INCLUDE) break;
+        }
+        ev_error(ev, n->span, "#break outside a loop, #switch or macro");
+    case A_MACRO: {
+        Sym *s = evs_define(ev, &core->frames[0], n->str);
+        s->ref = NULL;
+        s->v.kind = V_MACRO;
+        s->v.n = 0;
+        s->v.u.macro = n;
+        return;
+    }
+    case A_INCLUDE: {
+        uint32_t id;
+        Ast *ast = ev_include_ast(ev, n, &id);
+        if (c->depth >= EV_CURSOR_DEPTH)
+            ev_error(ev, n->span, "include files nested too deeply");
+        diag_push_trail(ev->diag, n->span, "included from here");
+        evs_push(ev, FR_INCLUDE);
+        ev_cursor_push(ev, c, (const Ast *const *)ast->kids, ast->nkids, LV_INCLUDE, n, 0);
+        return;
+    }
+    case A_VERSION: ev->scene->globals.version = ev_float(ev, n->kids[0]); return;
+    case A_MESSAGE: message(ev, n); return;
+    case A_DEFAULT: bld_default(ev, n); return;
+    case A_DIRECTIVE:
+        ev_error(ev, n->span, "#%s is not supported yet", dir_name((DirId)n->op));
+    default:
+        ev_error(ev, n->span, "not a directive");
+    }
+}

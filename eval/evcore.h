@@ -1,0 +1,141 @@
+/* evcore.h — private to the evaluator core files: symbol frames, arrays, functions, EvCore. */
+#ifndef PRT_EVCORE_H
+#define PRT_EVCORE_H
+
+#include <stdio.h>
+#include "eval/ev.h"
+
+/* ---- symbols --------------------------------------------------------------------------- */
+
+typedef struct Sym Sym;
+struct Sym {
+    const char *name;
+    uint32_t hash;
+    Value v;
+    Value *ref;         /* macro parameter passed by reference: the caller's variable or
+                         * array element (already resolved, never another parameter) */
+    const char *deprecated;   /* `#declare deprecated ["msg"] X`: warning text, or NULL */
+    int depr_once, depr_warned;
+};
+
+enum { FR_GLOBAL, FR_INCLUDE, FR_MACRO, FR_FUNC };
+
+typedef struct Frame {
+    int kind;
+    Sym **tab;          /* open addressing, cap a power of two; NULL = empty */
+    uint32_t cap, n;
+    /* FR_FUNC: parameters in slots (no hashing) */
+    const char *const *pnames;
+    Value *pvals;
+    int np;
+} Frame;
+
+struct EvArray {
+    int ndims;
+    int dims[5];
+    uint32_t total;
+    Value *el;          /* el[i].kind == V_NONE: not initialised */
+};
+
+struct EvFunc {
+    int nparams;                /* -1 in the AST becomes 3 (x, y, z) */
+    const char **params;
+    const Ast *node;            /* the A_FUNCTION node */
+    const Ast *expr;            /* the single body expression, or NULL (pattern function) */
+    int internal;               /* N of `internal(N)`, or -1 */
+    /* identifiers the body uses that were defined when the function was made: their values
+     * then (POV-Ray compiles functions at declaration); names[] = params, then captures */
+    const char **names;
+    Value *captured;
+    int ncaptured;
+    Xform *xf;                  /* `function { transform { ... } }`: a vector function */
+};
+
+#define EV_MAX_FRAMES 1100
+#define EV_MACRO_DEPTH_MAX 1000
+
+struct EvCore {
+    Frame *frames;
+    int nframes, capframes;
+    struct { uint32_t file; Ast *ast; } *inc;
+    int ninc, capinc;
+    int macro_depth;
+    int fn_depth;
+    uint32_t *rng;
+    int nrng, caprng;
+    int breaking;               /* #break met, unwinding to the innermost switch/loop/macro */
+    EvCursor **vcur;            /* heap cursors for values produced by sub-cursors (macro calls
+                                 * and directives inside expressions), by nesting depth, so deep
+                                 * recursion does not eat the C stack */
+    int nvcur, vdepth;
+    int any_deprecated;         /* some symbol was declared deprecated */
+    int trail_base;             /* diag trail depth when the current ev_run_* started */
+    Sym **graveyard;            /* #undef'd symbols (a reference may still point into one) */
+    int ngrave, capgrave;
+};
+
+/* core.c */
+_Noreturn void ev_abort(Ev *ev);   /* longjmp out after errors already reported */
+void ev_trim_trail(Ev *ev);        /* before a "too deep" error: keep only the outer notes */
+
+/* symtab.c */
+void evs_init(Ev *ev);
+void evs_free(Ev *ev);
+void evs_push(Ev *ev, int kind);
+void evs_pop(Ev *ev);
+void evs_truncate(Ev *ev, int nframes);
+Sym *evs_find(Ev *ev, const char *name);            /* innermost first, refs not followed */
+Sym *evs_find_in(Frame *f, const char *name);
+Sym *evs_define(Ev *ev, Frame *f, const char *name); /* create or reuse */
+int evs_undef(Ev *ev, const char *name);
+static inline Value *evs_value(Sym *s) { return s ? (s->ref ? s->ref : &s->v) : NULL; }
+
+/* value.c */
+EvString *ev_str_new(Ev *ev, const char *s, size_t n);
+const char *ev_value_desc(const Value *v);       /* "a float", "a vector", ... */
+void ev_value_copy(Ev *ev, Value *dst, const Value *src);  /* arrays copied deep */
+void ev_value_print(FILE *out, const Value *v);
+int ev_value_ncomp(const Value *v);              /* float 1, vector n, colour 5, else 0 */
+void ev_set_float(Value *v, double f);
+RgColor ev_value_to_color(Ev *ev, Span at, const Value *v);
+V3 ev_value_to_vector(Ev *ev, Span at, const Value *v);
+double ev_value_to_float(Ev *ev, Span at, const Value *v);
+
+/* expr.c */
+void ev_eval_in_fn(Ev *ev, const Ast *e, Value *out);
+int ev_const_value(Ev *ev, int kw, Value *out);   /* 0 if not a CONST keyword prt knows */
+const char *ev_ident_desc(const Ast *e);          /* "'Foo'" or "this" */
+EvArray *ev_array_new(Ev *ev, int ndims, const int *dims, Span at);
+Value *ev_index_slot(Ev *ev, const Ast *e, Value *tmp);  /* A_INDEX chain -> element slot */
+
+/* builtin.c */
+void ev_builtin(Ev *ev, const Ast *call, Value *out);
+double ev_rand_next(Ev *ev, int stream, Span at);
+
+/* func.c */
+void ev_make_function(Ev *ev, const Ast *node, Value *out);
+void ev_call_function(Ev *ev, const Ast *call, EvFunc *fn, Value *out);
+
+/* macro.c */
+void ev_macro_enter(Ev *ev, const Ast *call, const Ast *macro);  /* binds args, pushes frame */
+void ev_macro_leave(Ev *ev);
+void ev_macro_value(Ev *ev, const Ast *call, const Ast *macro, Value *out);
+
+/* directive.c: runs a directive item met by a cursor (may push cursor levels) */
+int ev_is_directive(const Ast *n);
+void ev_directive(Ev *ev, EvCursor *c, const Ast *n);
+void ev_do_declare(Ev *ev, const Ast *n);
+Ast *ev_include_ast(Ev *ev, const Ast *n, uint32_t *file_out);
+
+/* cursor.c */
+/* Reads the items a sub-cursor yields as one value (macro calls and directives used as
+ * values): a second value is an error naming `what` ("macro 'M'", "#if"); returns the number
+ * of values read (0 or 1; the caller reports 0 once it has left its frame). */
+int ev_cursor_one_value(Ev *ev, EvCursor *c, Span at, const char *what, Value *out);
+EvCursor *ev_vcursor_get(Ev *ev);   /* a cursor for the next value depth (vdepth++) */
+void ev_vcursor_put(Ev *ev);        /* vdepth-- */
+enum { LV_LIST, LV_WHILE, LV_FOR, LV_SWITCH, LV_MACRO, LV_INCLUDE };
+void ev_cursor_push(Ev *ev, EvCursor *c, const Ast *const *items, uint32_t n, int kind,
+                    const Ast *node, int aux);
+
+#endif

@@ -1,0 +1,563 @@
+/* scan.l — the SDL lexer (reentrant flex): tokens with byte spans, keywords, directives, vectors. */
+%top{
+#include <stdint.h>
+}
+
+%{
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include "lexer/keywords.h"
+#include "parser/grammar.h"
+
+#define YYSTYPE PRT_YYSTYPE
+#define YYLTYPE PRT_YYLTYPE
+
+#define LS (yyextra)
+
+/* input always comes from an in-memory buffer (lex_start), never from a FILE */
+#define YY_INPUT(buf, result, max_size) ((void)(buf), (void)(max_size), (result) = 0)
+
+/* every rule: the token's span is [pos, pos + yyleng) */
+#define YY_USER_ACTION                                  \
+    yylloc->file = LS->file;                            \
+    yylloc->beg = LS->pos;                              \
+    LS->pos += (uint32_t)yyleng;                        \
+    yylloc->end = LS->pos;
+
+/* returns token t; `opnd` says whether it ends an operand (so a following '<' compares) */
+#define TOK(t, opnd)                                    \
+    do {                                                \
+        LS->operand = (opnd);                           \
+        LS->after_dot = 0;                              \
+        LS->last_end = yylloc->end;                     \
+        LS->last_tok = (t);                             \
+        return (t);                                     \
+    } while (0)
+
+static void lex_push(LexState *ls, char kind, int dir, Span at);
+static int lex_close(LexState *ls, char kind);
+static int lex_relational(const LexState *ls);
+static int lex_word(LexState *ls, const char *s, size_t n, YYSTYPE *lval);
+static double lex_number(const char *s, size_t n);
+static int lex_string(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval);
+static int lex_directive(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval);
+static void lex_skip_to(LexState *ls, uint32_t off, yyscan_t sc);
+static void lex_macro(LexState *ls);
+%}
+
+%option reentrant bison-bridge bison-locations nodefault noyywrap
+%option prefix="prt_yy" extra-type="LexState *"
+%option never-interactive nounistd noinput nounput batch 8bit full
+%option noyyalloc noyyrealloc noyyfree
+
+%x COMMENT
+
+ID      [A-Za-z_][A-Za-z0-9_]*
+DIG     [0-9]
+EXP     [eE][+-]?{DIG}+
+WS      [ \t\r\n\f\v]
+
+%%
+                        if (LS->body_ready) {
+                            LS->body_ready = 0;
+                            yylloc->file = LS->file;
+                            yylloc->beg = LS->raw_beg;
+                            yylloc->end = LS->raw_end;
+                            yylval->node = LS->body;
+                            TOK(MACRO_BODY, 0);
+                        }
+
+{WS}+                   { /* skip */ }
+"//"[^\n]*              { /* line comment */ }
+"/*"                    { LS->com_start = *yylloc; LS->com_depth = 1; BEGIN(COMMENT); }
+<COMMENT>{
+"/*"                    { LS->com_depth++; }
+"*/"                    { if (--LS->com_depth == 0) BEGIN(INITIAL); }
+[^/*]+                  { }
+"/"|"*"                 { }
+<<EOF>>                 { LS->com_start.end = LS->com_start.beg + 2;
+                          diag_error(LS->diag, LS->com_start, "unterminated comment");
+                          LS->errors++; LS->eof_errors++;
+                          BEGIN(INITIAL);
+                          yylloc->file = LS->file; yylloc->beg = yylloc->end = LS->len;
+                          return 0; }
+}
+
+{DIG}+("."{DIG}*)?{EXP}?  |
+"."{DIG}+{EXP}?         { yylval->num = lex_number(yytext, (size_t)yyleng); TOK(NUMBER, 1); }
+
+\"([^"\\]|\\(.|\n))*\"  { if (lex_string(LS, yytext + 1, (size_t)yyleng - 2, *yylloc, yylval)) {}
+                          TOK(STRING, 1); }
+\"([^"\\]|\\(.|\n))*\\? { Span at = *yylloc; at.end = at.beg + 1;
+                          diag_error(LS->diag, at, "unterminated string");
+                          LS->errors++; LS->eof_errors++;
+                          lex_string(LS, yytext + 1, (size_t)yyleng - 1, *yylloc, yylval);
+                          TOK(STRING, 1); }
+
+{ID}                    { int t = lex_word(LS, yytext, (size_t)yyleng, yylval);
+                          TOK(t, t == IDENT || t == MEMBER || t == KW_CONST); }
+
+"#"{WS}*{ID}            { int t = lex_directive(LS, yytext, (size_t)yyleng, *yylloc, yylval);
+                          if (t < 0) { LS->operand = 0; LS->after_dot = 0; }
+                          else TOK(t, 0); }
+"#"                     { /* POV-Ray ignores a '#' that starts no directive */ }
+
+"<="                    { TOK(LE, 0); }
+">="                    { TOK(GE, 0); }
+"=="                    { TOK(EQ, 0); }
+"!="                    { TOK(NE, 0); }
+"<"                     { if (LS->operand && lex_relational(LS)) TOK('<', 0);
+                          lex_push(LS, '<', 0, *yylloc);
+                          TOK(VEC_OPEN, 0); }
+">"                     { if (LS->nopen && LS->open[LS->nopen - 1].kind == '<') {
+                              LS->nopen--;
+                              TOK(VEC_CLOSE, 1);
+                          }
+                          TOK('>', 0); }
+"("                     { lex_push(LS, LS->last_tok == KW_FUNCTION ? 'p'
+                                     : LS->last_tok == IDENT || LS->last_tok == KW_FUNC ? 'c' : '(',
+                                   0, *yylloc);
+                          TOK('(', 0); }
+"["                     { lex_push(LS, '[', 0, *yylloc); TOK('[', 0); }
+"{"                     { lex_push(LS, LS->fn_wait ? 'f' : '{', 0, *yylloc);
+                          LS->fn_wait = 0;
+                          TOK('{', 0); }
+")"                     { lex_close(LS, '(');
+                          if (LS->raw_pending && LS->nopen == LS->raw_nopen) {
+                              LS->raw_pending = 0;
+                              LS->body_ready = 1;
+                              lex_skip_to(LS, LS->raw_end, yyscanner);
+                          }
+                          TOK(')', 1); }
+"]"                     { lex_close(LS, '['); TOK(']', 1); }
+"}"                     { lex_close(LS, '{'); LS->fn_wait = 0; TOK('}', 0); }
+"."                     { LS->operand = 0; LS->last_end = yylloc->end; LS->last_tok = '.';
+                          LS->after_dot = 1;
+                          return '.'; }
+[-+*/?:!&|=,;]          { TOK(yytext[0], 0); }
+
+[\x80-\xff]+            { diag_error(LS->diag, *yylloc, "unexpected non-ASCII text");
+                          LS->errors++; }
+.                       { if (yytext[0] >= 32 && yytext[0] < 127)
+                              diag_error(LS->diag, *yylloc, "unexpected character '%c'", yytext[0]);
+                          else
+                              diag_error(LS->diag, *yylloc, "unexpected character 0x%02x",
+                                         (unsigned char)yytext[0]);
+                          LS->errors++; }
+
+<<EOF>>                 { yylloc->file = LS->file; yylloc->beg = yylloc->end = LS->len; return 0; }
+
+%%
+
+void *prt_yyalloc(size_t n, yyscan_t sc) { (void)sc; return malloc(n); }
+void *prt_yyrealloc(void *p, size_t n, yyscan_t sc) { (void)sc; return realloc(p, n); }
+void prt_yyfree(void *p, yyscan_t sc) { (void)sc; free(p); }
+
+int lex_start(LexState *ls, uint32_t from, void **scanner)
+{
+    yyscan_t sc;
+    if (prt_yylex_init_extra(ls, &sc)) return -1;
+    uint32_t n = ls->len - from;
+    ls->buf = malloc((size_t)n + 2);
+    if (!ls->buf) abort();
+    memcpy(ls->buf, ls->text + from, n);
+    ls->buf[n] = ls->buf[n + 1] = '\0';
+    ls->base = from;
+    ls->pos = from;
+    ls->last_end = from;
+    ls->cur = prt_yy_scan_buffer(ls->buf, (yy_size_t)n + 2, sc);
+    *scanner = sc;
+    return 0;
+}
+
+void lex_finish(LexState *ls, void *scanner)
+{
+    prt_yy_delete_buffer(ls->cur, scanner);
+    prt_yylex_destroy(scanner);
+    free(ls->buf);
+    free(ls->open);
+    ls->buf = NULL;
+    ls->open = NULL;
+}
+
+/* continues scanning at byte offset off (>= the current position) */
+static void lex_skip_to(LexState *ls, uint32_t off, yyscan_t sc)
+{
+    YY_BUFFER_STATE old = ls->cur;
+    ls->cur = prt_yy_scan_buffer(ls->buf + (off - ls->base), (yy_size_t)(ls->len - off) + 2, sc);
+    prt_yy_delete_buffer(old, sc);
+    ls->pos = off;
+}
+
+/* ---- macros whose body does not nest with the directives ----
+ * POV-Ray expands directives token by token, so a macro may open a block in one #if branch
+ * and close it in another. Such a body is parsed on its own (the grammar knows a few of
+ * these idioms); when that fails the macro gets a NULL body, and only calling it is an error. */
+
+static uint32_t skip_space(const char *t, uint32_t len, uint32_t i)
+{
+    for (;;) {
+        while (i < len && (t[i] == ' ' || t[i] == '\t' || t[i] == '\r' || t[i] == '\n' ||
+                           t[i] == '\f' || t[i] == '\v'))
+            i++;
+        if (i + 1 < len && t[i] == '/' && t[i + 1] == '/') {
+            while (i < len && t[i] != '\n') i++;
+        } else if (i + 1 < len && t[i] == '/' && t[i + 1] == '*') {
+            int depth = 1;
+            for (i += 2; i < len && depth; ) {
+                if (i + 1 < len && t[i] == '/' && t[i + 1] == '*') { depth++; i += 2; }
+                else if (i + 1 < len && t[i] == '*' && t[i + 1] == '/') { depth--; i += 2; }
+                else i++;
+            }
+        } else {
+            return i;
+        }
+    }
+}
+
+static uint32_t skip_string(const char *t, uint32_t len, uint32_t i)
+{
+    for (i++; i < len && t[i] != '"'; i++)
+        if (t[i] == '\\') i++;
+    return i < len ? i + 1 : len;
+}
+
+static int is_word(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+/* From just after "#macro": finds the body [*beg, *end) (end = its matching #end). Returns 1
+ * when an #else/#elseif/#case/#range/#end of a directive inside the body falls at a different
+ * bracket depth than that directive started at; 0 when the body nests (or is malformed in
+ * some other way: then the parser reports it as usual). */
+static int macro_unbalanced(const char *t, uint32_t len, uint32_t i, uint32_t *beg, uint32_t *end)
+{
+    int pd = 0, seen = 0;
+    while (i < len) {
+        i = skip_space(t, len, i);
+        if (i >= len) return 0;
+        char c = t[i];
+        if (c == '(') { pd++; seen = 1; i++; }
+        else if (c == ')') { pd--; i++; if (seen && pd <= 0) break; }
+        else if (c == '"') i = skip_string(t, len, i);
+        else if (c == '#' || c == '{' || c == '}') return 0;
+        else i++;
+    }
+    if (!seen || pd != 0) return 0;
+    *beg = i;
+    enum { MAXN = 256 };
+    int stack[MAXN], n = 1, depth = 0, bad = 0;
+    stack[0] = 0;
+    while (i < len) {
+        i = skip_space(t, len, i);
+        if (i >= len) return 0;
+        char c = t[i];
+        if (c == '"') { i = skip_string(t, len, i); continue; }
+        if (c == '(' || c == '[' || c == '{') { depth++; i++; continue; }
+        if (c == ')' || c == ']' || c == '}') { depth--; i++; continue; }
+        if (c != '#') { i++; continue; }
+        uint32_t at = i;
+        for (i++; i < len && (t[i] == ' ' || t[i] == '\t' || t[i] == '\r' || t[i] == '\n'); i++) {}
+        uint32_t w = i;
+        while (i < len && is_word(t[i])) i++;
+        int d = dir_lookup(t + w, i - w);
+        switch (d) {
+        case D_if: case D_ifdef: case D_ifndef: case D_while: case D_for: case D_switch:
+        case D_macro:
+            if (n == MAXN) return 0;
+            stack[n++] = depth;
+            break;
+        case D_else: case D_elseif: case D_case: case D_range:
+            if (n > 1 && depth != stack[n - 1]) bad = 1;
+            break;
+        case D_end:
+            if (n > 1 && depth != stack[n - 1]) bad = 1;
+            if (--n == 0) { *end = at; return bad; }
+            break;
+        default: break;
+        }
+    }
+    return 0;
+}
+
+static void lex_macro(LexState *ls)
+{
+    uint32_t beg, end;
+    if (!macro_unbalanced(ls->text, ls->len, ls->pos, &beg, &end)) return;
+    /* a silent trial parse of the body on its own */
+    LexState sub;
+    memset(&sub, 0, sizeof sub);
+    sub.arena = ls->arena;
+    sub.src = ls->src;
+    sub.file = ls->file;
+    sub.text = ls->text;
+    sub.len = end;
+    char *mbuf = NULL;
+    size_t mlen = 0;
+    FILE *mem = open_memstream(&mbuf, &mlen);
+    Diag *quiet = mem ? diag_new(ls->src, mem) : NULL;
+    sub.diag = quiet;
+    Ast *body = NULL;
+    void *sc;
+    if (quiet && lex_start(&sub, beg, &sc) == 0) {
+        PrsCtx p = { .lx = &sub, .a = ls->arena, .d = quiet, .s = ls->src };
+        int rc = prt_yyparse(sc, &p);
+        if (rc == 0 && p.errors == 0 && sub.errors == 0 && p.result) body = p.result;
+        lex_finish(&sub, sc);
+    }
+    if (quiet) diag_free(quiet);
+    if (mem) fclose(mem);
+    free(mbuf);
+    if (body) { body->span.beg = beg; body->span.end = end; }
+    ls->body = body;
+    ls->raw_pending = 1;
+    ls->raw_nopen = ls->nopen;
+    ls->raw_beg = beg;
+    ls->raw_end = end;
+}
+
+static void lex_push(LexState *ls, char kind, int dir, Span at)
+{
+    if (ls->nopen == ls->capopen) {
+        ls->capopen = ls->capopen ? ls->capopen * 2 : 32;
+        ls->open = realloc(ls->open, (size_t)ls->capopen * sizeof *ls->open);
+        if (!ls->open) abort();
+    }
+    ls->open[ls->nopen].kind = kind;
+    ls->open[ls->nopen].dir = dir;
+    ls->open[ls->nopen].at = at;
+    ls->nopen++;
+}
+
+/* Opener kinds: '(' expression parenthesis, 'c' call arguments, 'p' function parameters,
+ * '{' brace, 'f' function body brace, '[' bracket, '<' vector, '#' block directive. */
+static int same_kind(char open, char close)
+{
+    switch (close) {
+    case '(': return open == '(' || open == 'c' || open == 'p';
+    case '{': return open == '{' || open == 'f';
+    default: return open == close;
+    }
+}
+
+/* A closer pops the vectors left open inside its bracket, then the bracket if it matches.
+ * Returns the kind popped or 0. */
+static int lex_close(LexState *ls, char kind)
+{
+    int i = ls->nopen;
+    while (i > 0 && ls->open[i - 1].kind == '<') i--;
+    ls->broke_vec = i < ls->nopen; /* for the parser's message: this closer cut a vector short */
+    if (ls->broke_vec) ls->broken_vec = ls->open[ls->nopen - 1].at;
+    if (i > 0 && same_kind(ls->open[i - 1].kind, kind)) {
+        ls->nopen = i - 1;
+        return ls->open[i - 1].kind;
+    }
+    return 0;
+}
+
+/* POV-Ray accepts comparisons only inside expression parentheses, and anywhere in a function
+ * body (where there are no vectors). Elsewhere a '<' after an operand opens a vector. */
+static int lex_relational(const LexState *ls)
+{
+    if (ls->nopen == 0) return 0;
+    char top = ls->open[ls->nopen - 1].kind;
+    if (top == '(' || top == 'f') return 1;
+    for (int i = ls->nopen - 1; i >= 0; i--) {
+        char k = ls->open[i].kind;
+        if (k == 'f') return 1;
+        if (k != 'c' && k != '(') return 0;
+    }
+    return 0;
+}
+
+static int lex_word(LexState *ls, const char *s, size_t n, YYSTYPE *lval)
+{
+    lval->str.s = s;
+    lval->str.n = (uint32_t)n;
+    if (ls->after_dot) return MEMBER;
+    int k = kw_lookup(s, n);
+    if (k < 0) return IDENT;
+    lval->kw = k;
+    switch (k) {
+    case K_function: ls->fn_wait = 1; return KW_FUNCTION; /* its next '{' opens a body */
+    case K_array: return KW_ARRAY;
+    case K_red: case K_green: case K_blue: case K_filter: case K_transmit: case K_gray:
+        return KW_COMP;
+    case K_texture: return KW_TEXTURE;
+    default: break;
+    }
+    switch (kw_class((KwId)k)) {
+    case KC_FUNC: return KW_FUNC;
+    case KC_CONST: return KW_CONST;
+    case KC_PREFIX: return KW_PREFIX;
+    default: return KW_ITEM;
+    }
+}
+
+/* Decimal to double. Exact fast path (Clinger): up to 19 significant digits that fit in 2^53
+ * and a power of ten <= 22 give one correctly rounded multiply or divide; else strtod. */
+static double lex_number(const char *s, size_t n)
+{
+    static const double p10[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21,
+                                  1e22 };
+    uint64_t m = 0;
+    int digits = 0, scale = 0;
+    size_t i = 0;
+    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
+        if (m == 0 && s[i] == '0') continue;
+        if (++digits > 19) goto slow;
+        m = m * 10 + (uint64_t)(s[i] - '0');
+    }
+    if (i < n && s[i] == '.') {
+        for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
+            if (m == 0 && s[i] == '0') { scale--; continue; }
+            if (++digits > 19) goto slow;
+            m = m * 10 + (uint64_t)(s[i] - '0');
+            scale--;
+        }
+    }
+    if (i < n) goto slow; /* exponent */
+    if (m == 0) return 0.0;
+    if (m > (UINT64_C(1) << 53) || scale < -22) goto slow;
+    return (double)m / p10[-scale];
+slow:
+    return strtod(s, NULL);
+}
+
+static void put_utf8(char *o, size_t *k, unsigned c)
+{
+    if (c < 0x80) o[(*k)++] = (char)c;
+    else if (c < 0x800) {
+        o[(*k)++] = (char)(0xC0 | (c >> 6));
+        o[(*k)++] = (char)(0x80 | (c & 0x3F));
+    } else {
+        o[(*k)++] = (char)(0xE0 | (c >> 12));
+        o[(*k)++] = (char)(0x80 | ((c >> 6) & 0x3F));
+        o[(*k)++] = (char)(0x80 | (c & 0x3F));
+    }
+}
+
+static int hexval(char c)
+{
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+/* Processes the escapes of the string body s[0..n) into the arena. Returns the error count. */
+static int lex_string(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval)
+{
+    char *o = arena_alloc(ls->arena, n + 1);
+    size_t k = 0;
+    int errs = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (s[i] != '\\') { o[k++] = s[i]; continue; }
+        Span e = { at.file, at.beg + 1 + (uint32_t)i, at.beg + 1 + (uint32_t)i + 2 };
+        if (i + 1 >= n) break; /* unterminated: a trailing backslash */
+        char c = s[++i];
+        switch (c) {
+        case '\\': o[k++] = '\\'; break;
+        case '"': o[k++] = '"'; break;
+        case '\'': o[k++] = '\''; break;
+        case 'a': o[k++] = '\a'; break;
+        case 'b': o[k++] = '\b'; break;
+        case 'f': o[k++] = '\f'; break;
+        case 'n': o[k++] = '\n'; break;
+        case 'r': o[k++] = '\r'; break;
+        case 't': o[k++] = '\t'; break;
+        case 'v': o[k++] = '\v'; break;
+        case 'u': {
+            unsigned v = 0;
+            int ok = i + 4 < n;
+            for (int j = 1; ok && j <= 4; j++) {
+                int h = hexval(s[i + j]);
+                if (h < 0) ok = 0; else v = v * 16 + (unsigned)h;
+            }
+            if (!ok) {
+                e.end = e.beg + 2;
+                diag_error(ls->diag, e, "'\\u' must be followed by 4 hexadecimal digits");
+                ls->errors++;
+                errs++;
+                break;
+            }
+            /* a \uXXXX escape takes at most 3 UTF-8 bytes: fewer than its 6 source bytes */
+            put_utf8(o, &k, v);
+            i += 4;
+            break;
+        }
+        default:
+            if ((unsigned char)c < 32 || (unsigned char)c >= 127)
+                diag_error(ls->diag, e, "invalid escape sequence in string");
+            else
+                diag_error(ls->diag, e, "invalid escape sequence '\\%c' in string", c);
+            ls->errors++;
+            errs++;
+            o[k++] = c;
+            break;
+        }
+    }
+    o[k] = '\0';
+    lval->str.s = o;
+    lval->str.n = (uint32_t)k;
+    return errs;
+}
+
+static int lex_directive(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval)
+{
+    size_t i = 1;
+    while (i < n && !((s[i] >= 'a' && s[i] <= 'z') || (s[i] >= 'A' && s[i] <= 'Z') || s[i] == '_'))
+        i++;
+    int d = dir_lookup(s + i, n - i);
+    if (d < 0) {
+        const char *sug = dir_suggest(s + i, n - i);
+        if (sug)
+            diag_error(ls->diag, at, "unknown directive '#%.*s', did you mean '#%s'?",
+                       (int)(n - i), s + i, sug);
+        else
+            diag_error(ls->diag, at, "unknown directive '#%.*s'", (int)(n - i), s + i);
+        ls->errors++;
+        return -1;
+    }
+    lval->kw = d;
+    switch ((DirId)d) {
+    case D_declare: return TD_DECLARE;
+    case D_local: return TD_LOCAL;
+    case D_undef: return TD_UNDEF;
+    case D_if: lex_push(ls, '#', d, at); return TD_IF;
+    case D_ifdef: lex_push(ls, '#', d, at); return TD_IFDEF;
+    case D_ifndef: lex_push(ls, '#', d, at); return TD_IFNDEF;
+    case D_else: return TD_ELSE;
+    case D_elseif: return TD_ELSEIF;
+    case D_end: {
+        int j = ls->nopen;
+        while (j > 0 && ls->open[j - 1].kind == '<') j--;
+        if (j > 0 && ls->open[j - 1].kind == '#') ls->nopen = j - 1;
+        return TD_END;
+    }
+    case D_while: lex_push(ls, '#', d, at); return TD_WHILE;
+    case D_for: lex_push(ls, '#', d, at); return TD_FOR;
+    case D_switch: lex_push(ls, '#', d, at); return TD_SWITCH;
+    case D_case: return TD_CASE;
+    case D_range: return TD_RANGE;
+    case D_break: return TD_BREAK;
+    case D_macro:
+        lex_push(ls, '#', d, at);
+        lex_macro(ls);
+        return TD_MACRO;
+    case D_include: return TD_INCLUDE;
+    case D_version: return TD_VERSION;
+    case D_debug: case D_warning: case D_error: return TD_MESSAGE;
+    case D_default: return TD_DEFAULT;
+    case D_fopen: return TD_FOPEN;
+    case D_fclose: return TD_FCLOSE;
+    case D_read: return TD_READ;
+    case D_write: return TD_WRITE;
+    case D_render: return TD_RENDER;
+    case D_statistics: return TD_STATISTICS;
+    default: return -1;
+    }
+}

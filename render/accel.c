@@ -1,0 +1,250 @@
+/* accel.c — rt_accel_build / rt_intersect / rt_inside / rt_object_bounds: the scene's top level
+ * (plain unions flattened into it), a BVH over bounded entries, unbounded ones tested apart. */
+#include <stdlib.h>
+#include <string.h>
+#include <stdatomic.h>
+#include "render/accel.h"
+#include "render/shape.h"
+#include "render/bvh.h"
+#include "render/tolerance.h"
+
+#define RAY_FLAG_MASK (RG_NO_SHADOW | RG_NO_IMAGE | RG_NO_REFLECTION)
+#define STAT_SLOTS 64
+
+/* A top-level entry: object o placed by pxf (o's parent space -> world; NULL = identity);
+ * flags: o's ray-visibility flags ORed with those of the unions it was flattened out of. */
+typedef struct Entry { const RgObject *o; const Xform *pxf; unsigned flags; } Entry;
+
+typedef struct StatSlot {
+    _Atomic uint64_t rays, node_visits, prim_tests;
+    char pad[64 - 3 * sizeof(uint64_t)];
+} StatSlot;
+
+struct RtAccel {
+    Entry *bounded;
+    int nbounded, capb;
+    Entry *unbounded;
+    int nunbounded, capu;
+    Xform **xfs;             /* composed transforms owned here */
+    int nxfs, capx;
+    RtBvh bvh;
+    RtGeomCtx *geom;         /* BVHs over the children of big CSG nodes */
+    StatSlot stats[STAT_SLOTS];
+    int oom;
+};
+
+static void *grow(void *p, int *cap, int need, size_t sz)
+{
+    if (need <= *cap)
+        return p;
+    int nc = *cap ? *cap * 2 : 64;
+    while (nc < need)
+        nc *= 2;
+    void *np = realloc(p, (size_t)nc * sz);
+    if (!np)
+        return NULL;
+    *cap = nc;
+    return np;
+}
+
+static bool entry_bounds(const Entry *e, V3 *lo, V3 *hi)
+{
+    if (!rt_obj_bounds_parent(e->o, lo, hi))
+        return false;
+    if (!(isfinite(lo->x) && isfinite(lo->y) && isfinite(lo->z) && isfinite(hi->x) &&
+          isfinite(hi->y) && isfinite(hi->z)))
+        return false;
+    rt_xform_bounds(e->pxf, lo, hi);
+    return true;
+}
+
+static void add_entry(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flags)
+{
+    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK)};
+    V3 lo, hi;
+    if (entry_bounds(&e, &lo, &hi)) {
+        Entry *nb = grow(a->bounded, &a->capb, a->nbounded + 1, sizeof *nb);
+        if (!nb) { a->oom = 1; return; }
+        a->bounded = nb;
+        a->bounded[a->nbounded++] = e;
+    } else {
+        Entry *nu = grow(a->unbounded, &a->capu, a->nunbounded + 1, sizeof *nu);
+        if (!nu) { a->oom = 1; return; }
+        a->unbounded = nu;
+        a->unbounded[a->nunbounded++] = e;
+    }
+}
+
+/* A plain union (no clip, bound or inverse) is equivalent to its children placed at top level:
+ * RtHit.obj is the leaf either way and textures are already pushed down to the leaves. */
+static void place(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flags)
+{
+    if (o->kind == RG_UNION && !o->nclip && !o->nbound && !(o->flags & RG_INVERSE)) {
+        const Xform *cx = pxf;
+        if (o->xf) {
+            if (pxf) {
+                Xform *x = malloc(sizeof *x);
+                Xform **nx = grow(a->xfs, &a->capx, a->nxfs + 1, sizeof *nx);
+                if (!x || !nx) { free(x); a->oom = 1; return; }
+                a->xfs = nx;
+                xf_compose(x, o->xf, pxf);
+                a->xfs[a->nxfs++] = x;
+                cx = x;
+            } else {
+                cx = o->xf;
+            }
+        }
+        unsigned f = flags | (o->flags & RAY_FLAG_MASK);
+        for (int i = 0; i < o->nkids; i++)
+            place(a, o->kids[i], cx, f);
+        return;
+    }
+    add_entry(a, o, pxf, flags);
+}
+
+RtAccel *rt_accel_build(const RgScene *scene)
+{
+    RtAccel *a = calloc(1, sizeof *a);
+    if (!a)
+        return NULL;
+    for (int i = 0; i < scene->nobjects; i++)
+        place(a, scene->objects[i], NULL, 0);
+    a->geom = rt_geom_ctx_build(scene);
+    if (!a->geom)
+        a->oom = 1;
+    V3 *lo = malloc((size_t)(a->nbounded + 1) * sizeof *lo);
+    V3 *hi = malloc((size_t)(a->nbounded + 1) * sizeof *hi);
+    if (!lo || !hi || a->oom) {
+        free(lo); free(hi);
+        rt_accel_free(a);
+        return NULL;
+    }
+    for (int i = 0; i < a->nbounded; i++)
+        entry_bounds(&a->bounded[i], &lo[i], &hi[i]);
+    int rc = rt_bvh_build(&a->bvh, lo, hi, a->nbounded);
+    free(lo);
+    free(hi);
+    if (rc != 0) {
+        rt_accel_free(a);
+        return NULL;
+    }
+    /* store the entries in leaf order so a leaf's primitives are contiguous in memory */
+    Entry *sorted = malloc((size_t)(a->nbounded + 1) * sizeof *sorted);
+    if (sorted) {
+        for (int i = 0; i < a->nbounded; i++) {
+            sorted[i] = a->bounded[a->bvh.order[i]];
+            a->bvh.order[i] = (uint32_t)i;
+        }
+        free(a->bounded);
+        a->bounded = sorted;
+    }
+    return a;
+}
+
+void rt_accel_free(RtAccel *a)
+{
+    if (!a)
+        return;
+    for (int i = 0; i < a->nxfs; i++)
+        free(a->xfs[i]);
+    free(a->xfs);
+    free(a->bounded);
+    free(a->unbounded);
+    rt_bvh_free(&a->bvh);
+    rt_geom_ctx_free(a->geom);
+    free(a);
+}
+
+typedef struct Query {
+    const RtAccel *a;
+    V3 o, d;
+    double tmin;
+    unsigned skip;
+    bool found;
+    RtIsect best;
+    const Xform *best_pxf;
+    uint64_t tests;
+} Query;
+
+static void test_entry(Query *q, const Entry *e, double *tmax)
+{
+    if (e->flags & q->skip)
+        return;
+    V3 o = q->o, d = q->d;
+    if (e->pxf) {
+        o = xf_inv_point(e->pxf, o);
+        d = xf_inv_dir(e->pxf, d);
+    }
+    RtIsect h;
+    if (rt_obj_nearest(q->a->geom, e->o, o, d, q->tmin, *tmax, q->skip, &h, &q->tests) && h.t < *tmax) {
+        *tmax = h.t;
+        q->best = h;
+        q->best_pxf = e->pxf;
+        q->found = true;
+    }
+}
+
+static void leaf_fn(void *ctx, uint32_t prim, double *tmax)
+{
+    Query *q = ctx;
+    test_entry(q, &q->a->bounded[prim], tmax);
+}
+
+bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags,
+                  RtHit *hit)
+{
+    Query q;
+    q.a = a;
+    q.o = ray->o;
+    q.d = ray->d;
+    q.tmin = tmin;
+    q.skip = rt_skip_mask(flags);
+    q.found = false;
+    q.best_pxf = NULL;
+    q.tests = 0;
+    if (tmax > TOL_MAX_DIST)
+        tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
+    for (int i = 0; i < a->nunbounded; i++)
+        test_entry(&q, &a->unbounded[i], &tmax);
+    uint64_t visits = rt_bvh_traverse(&a->bvh, ray->o, ray->d, tmin, &tmax, leaf_fn, &q);
+
+    /* spread threads over slots by their stack address (approximate, low contention) */
+    int slot_i = (int)((((uintptr_t)&q >> 14) * 0x9E3779B97F4A7C15ull) >> 58) % STAT_SLOTS;
+    StatSlot *slot = (StatSlot *)&a->stats[slot_i];
+    atomic_fetch_add_explicit(&slot->rays, 1, memory_order_relaxed);
+    atomic_fetch_add_explicit(&slot->node_visits, visits, memory_order_relaxed);
+    atomic_fetch_add_explicit(&slot->prim_tests, q.tests, memory_order_relaxed);
+
+    if (!q.found)
+        return false;
+    V3 n = q.best.n;
+    if (q.best_pxf)
+        n = xf_normal(q.best_pxf, n);
+    hit->t = q.best.t;
+    hit->p = v3_madd(ray->o, ray->d, q.best.t);
+    hit->n = v3_norm(n);
+    hit->obj = q.best.obj;
+    return true;
+}
+
+bool rt_inside(const RgObject *o, V3 p)
+{
+    return rt_obj_inside(NULL, o, false, p);
+}
+
+void rt_accel_stats(const RtAccel *a, RtAccelStats *out)
+{
+    memset(out, 0, sizeof *out);
+    for (int i = 0; i < STAT_SLOTS; i++) {
+        StatSlot *s = (StatSlot *)&a->stats[i];
+        out->rays += atomic_load_explicit(&s->rays, memory_order_relaxed);
+        out->node_visits += atomic_load_explicit(&s->node_visits, memory_order_relaxed);
+        out->prim_tests += atomic_load_explicit(&s->prim_tests, memory_order_relaxed);
+    }
+}
+
+bool rt_object_bounds(const RgObject *o, V3 *lo, V3 *hi)
+{
+    return rt_obj_bounds_parent(o, lo, hi) && isfinite(lo->x) && isfinite(hi->x) &&
+           isfinite(lo->y) && isfinite(hi->y) && isfinite(lo->z) && isfinite(hi->z);
+}

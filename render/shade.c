@@ -1,0 +1,432 @@
+/* shade.c — POV-Ray 3.7's finish model: layers, ambient/emission, diffuse, phong, specular, metallic, reflection, refraction. */
+#include "render/trace.h"
+#include "render/tolerance.h"
+#include "render/noise.h"
+
+/* ---- finish terms ---------------------------------------------------------------------------- */
+
+/* POV's empirical metallic tint: interpolates between white and the surface colour by an
+ * approximate Fresnel curve of the angle. */
+static RtRGB metallic(RtRGB c, double amount, RtRGB surf, double cosang)
+{
+    if (amount == 0.0)
+        return c;
+    double x = fabs(acos(d_max(-1.0, d_min(1.0, cosang)))) / (M_PI / 2.0);
+    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    f = d_min(1.0, d_max(0.0, f));
+    double k = amount * (1.0 - f);
+    return rgb(c.r * (1.0 + k * (surf.r - 1.0)), c.g * (1.0 + k * (surf.g - 1.0)),
+               c.b * (1.0 + k * (surf.b - 1.0)));
+}
+
+/* Unpolarised Fresnel reflectance blended between rmin and rmax; ior is n2/n1. */
+static RtRGB fresnel(RtRGB rmax, RtRGB rmin, double cosang, double ior)
+{
+    double sqx = ior * ior + cosang * cosang - 1.0;
+    if (!(sqx > 0.0))
+        return rmax;
+    double g = sqrt(sqx);
+    double a = (g - cosang) / (g + cosang);
+    double f = 0.5 * a * a;
+    double b1 = cosang * (g + cosang) - 1.0, b2 = cosang * (g - cosang) + 1.0;
+    f *= 1.0 + (b1 * b1) / (b2 * b2);
+    f = d_min(1.0, d_max(0.0, f));
+    return rgb_add(rgb_scale(rmax, f), rgb_scale(rmin, 1.0 - f));
+}
+
+/* Reflectivity of a layer and the weight its reflected ray carries (ComputeReflectivity). */
+static RtRGB reflectivity(const RgFinish *fi, double *weight, double cosang, double rel_ior)
+{
+    RtRGB rmax = rgb_of(fi->reflection_max), rmin = rgb_of(fi->reflection_min);
+    if (fi->reflection_fresnel) {
+        RtRGB r = fresnel(rmax, rmin, cosang, rel_ior);
+        *weight *= rgb_max(r);
+        return r;
+    }
+    *weight *= d_max(rgb_max(rmax), rgb_max(rmin));
+    double frac = fabs(fi->reflection_falloff - 1.0) > RT_EPS ? pow(1.0 - cosang, fi->reflection_falloff)
+                                                             : 1.0 - cosang;
+    if (fabs(frac) < RT_EPS)
+        return rmin;
+    if (fabs(frac - 1.0) < RT_EPS)
+        return rmax;
+    return rgb_add(rgb_scale(rmax, frac), rgb_scale(rmin, 1.0 - frac));
+}
+
+/* Finish values as POV-Ray uses them after parsing (albedo adjustments, 1/roughness). */
+typedef struct Fin {
+    const RgFinish *f;
+    double diffuse_adj;     /* BrillianceAdjust */
+    double phong;
+    double spec, rough_exp;
+} Fin;
+
+static void fin_setup(Fin *d, const RgFinish *f, int legacy)
+{
+    d->f = f;
+    d->diffuse_adj = (f->diffuse_albedo && !legacy) ? (f->brilliance + 1.0) / 2.0 : 1.0;
+    d->phong = f->phong_albedo ? f->phong * (f->phong_size + 1.0) / 2.0 : f->phong;
+    d->rough_exp = f->roughness != 0.0 ? 1.0 / f->roughness : 0.0;
+    d->spec = f->specular;
+    if (f->specular_albedo)
+        d->spec *= (d->rough_exp + 2.0) / (4.0 * (2.0 - pow(2.0, -d->rough_exp / 2.0)));
+}
+
+/* POV-Ray 3.7's iridescence (thin-film interference): scales c channel by channel. */
+static RtRGB irid(const RtCtx *c, const RgFinish *f, V3 ldir, V3 eye, V3 n, V3 p, RtRGB col)
+{
+    double thick = f->irid_thickness;
+    if (f->irid_turbulence != 0.0) {
+        RtTurb tb;
+        rt_turb_default(&tb);
+        tb.omega = 0.5;
+        tb.lambda = 2.0;
+        tb.octaves = 5;
+        double nz = rt_turbulence(p, &tb, c->noise_generator);
+        thick *= 1.0 + (2.0 * nz - 1.0) * f->irid_turbulence;
+    }
+    double cl = fabs(v3_dot(n, ldir)), ce = fabs(v3_dot(n, eye));
+    double in = 2.0 * M_PI * thick * (cl + ce);
+    return rgb(col.r * (1.0 + f->irid_amount * cos(in / c->irid_wl.r)),
+               col.g * (1.0 + f->irid_amount * cos(in / c->irid_wl.g)),
+               col.b * (1.0 + f->irid_amount * cos(in / c->irid_wl.b)));
+}
+
+/* ---- lights on one layer --------------------------------------------------------------------- */
+
+typedef struct LightSlot {
+    int ray_done, shadow_done;
+    V3 dir;
+    double dist;
+    RtRGB col;          /* attenuated colour; after shadow_done, what reaches the point */
+} LightSlot;
+
+static void diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, double att, bool back,
+                        RtThread *t, RtRGB *acc)
+{
+    const RgFinish *f = fd->f;
+    double k = (back ? f->diffuse_back : f->diffuse) * fd->diffuse_adj;
+    if (k <= 0.0)
+        return;
+    double ca = v3_dot(n, ldir);
+    double in = f->brilliance != 1.0 ? pow(fabs(ca), f->brilliance) : fabs(ca);
+    in *= k * att;
+    if (f->crand > 0.0) {
+        t->rng = rt_hash64(t->rng + 0x9e3779b97f4a7c15ULL);
+        in -= (double)(t->rng >> 11) * (1.0 / 9007199254740992.0) * f->crand;
+    }
+    *acc = rgb_add(*acc, rgb_scale(rgb_mul(pig, lc), in));
+}
+
+static void phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+{
+    const RgFinish *f = fd->f;
+    V3 refl = v3_madd(eye, n, -2.0 * v3_dot(eye, n));
+    double ca = v3_dot(refl, ldir);
+    if (!(ca > 0.0))
+        return;
+    if (!(f->phong_size < 60 || ca > 0.0008))
+        return;
+    double in = fd->phong * pow(ca, f->phong_size);
+    RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(n, ldir));
+    *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
+}
+
+static void specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+{
+    const RgFinish *f = fd->f;
+    V3 h = v3_scale(v3_add(reye, ldir), 0.5);
+    double hl = v3_len(h);
+    if (!(hl > 0.0))
+        return;
+    double ca = v3_dot(h, n) / hl;
+    if (!(ca > 0.0))
+        return;
+    double in = fd->spec * pow(ca, fd->rough_exp);
+    RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(h, ldir) / hl);
+    *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
+}
+
+/* ComputeDiffuseLight: every light on one layer; light rays and shadow tests are shared by the
+ * layers of one hit through slots. */
+static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const Fin *fd, V3 n,
+                             RtRGB pig, double att, LightSlot *slots)
+{
+    const RtCtx *c = t->c;
+    const RgScene *s = c->scene;
+    const RgFinish *f = fd->f;
+    RtRGB acc = rgb1(0);
+    for (int i = 0; i < s->nlights; i++) {
+        const RgLight *l = &s->lights[i];
+        LightSlot tmp, *sl = i < RT_LIGHT_CACHE ? &slots[i] : &tmp;
+        if (i >= RT_LIGHT_CACHE)
+            tmp.ray_done = tmp.shadow_done = 0;
+        if (!sl->ray_done) {
+            sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
+            sl->ray_done = 1;
+        }
+        if (rgb_near_zero(sl->col, RT_EPS))
+            continue;
+        bool back = false;
+        if (!(hit->obj->flags & RG_DOUBLE_ILLUMINATE)) {
+            if (v3_dot(n, sl->dir) < RT_EPS) {
+                if (f->diffuse_back != 0.0)
+                    back = true;
+                else
+                    continue;
+            }
+        }
+        if (!sl->shadow_done) {
+            if (c->want_shadows && !l->shadowless)
+                sl->col = rt_shadow(t, l, ray, hit->p, sl->dir, sl->dist, sl->col);
+            sl->shadow_done = 1;
+        }
+        RtRGB lc = sl->col;
+        if (rgb_near_zero(lc, RT_EPS))
+            continue;
+        RtRGB one = rgb1(0);
+        diffuse_one(fd, sl->dir, n, lc, pig, att, back, t, &one);
+        if (!l->shadowless && !back) {
+            if (fd->phong > 0.0)
+                phong_one(fd, sl->dir, ray->r.d, n, lc, pig, &one);
+            if (fd->spec > 0.0)
+                specular_one(fd, sl->dir, v3_neg(ray->r.d), n, lc, pig, &one);
+        }
+        if (f->irid_amount > 0.0)
+            one = irid(c, f, sl->dir, ray->r.d, n, hit->p, one);
+        acc = rgb_add(acc, one);
+    }
+    return acc;
+}
+
+/* ---- secondary rays --------------------------------------------------------------------------- */
+
+void rt_reflect(RtThread *t, RtTRay *ray, const RgFinish *f, V3 ipoint, V3 n, V3 rawn, double weight, RtRGB *out)
+{
+    V3 d = ray->r.d;
+    V3 nd = v3_madd(d, n, -2.0 * v3_dot(d, n));
+    double m = v3_dot(nd, rawn);
+    if (m < 0.0) {
+        /* a perturbed normal sent the ray into the surface: mirror it with the true normal */
+        if (v3_dot(nd, n) < 0.0)
+            nd = v3_madd(d, rawn, -2.0 * v3_dot(d, rawn));
+        else
+            nd = v3_madd(nd, rawn, -2.0 * m);
+    }
+    RtTRay nr = *ray;
+    nr.r.o = ipoint;
+    nr.r.d = v3_norm(nd);
+    nr.kind = RT_KIND_REFLECT;
+    nr.hist |= RT_HIST_REFLECTED;
+    nr.alpha_bg = 0;
+    t->reflected_rays++;
+    RtSample s;
+    rt_trace_ray(t, &nr, weight, false, &s);
+    *out = (f && f->irid_amount > 0.0) ? irid(t->c, f, nr.r.d, ray->r.d, n, ipoint, s.c) : s.c;
+}
+
+/* ComputeRefraction + TraceRefractionRay. Returns true on total internal reflection (then out
+ * holds the reflected colour). */
+static bool refract(RtThread *t, RtTRay *ray, const RgFinish *f, const void *id, const RgInterior *in,
+                    V3 ipoint, V3 n, V3 rawn, double weight, RtSample *out)
+{
+    RtTRay nr = *ray;
+    nr.kind = RT_KIND_REFRACT;
+    nr.hist |= RT_HIST_REFRACTED;
+    nr.r.o = ipoint;
+    double ior_here = in ? in->ior : 1.0;
+    double ratio;
+    RtInteriors *s = &nr.ins;
+    if (s->n == 0) {
+        rt_interiors_push(s, id, in);
+        ratio = 1.0 / ior_here;
+    } else if (s->id[s->n - 1] == id) {
+        s->n--;
+        ratio = s->n == 0 ? ior_here : ior_here / (s->in[s->n - 1] ? s->in[s->n - 1]->ior : 1.0);
+    } else if (rt_interiors_remove(s, id)) {
+        ratio = 1.0;
+    } else {
+        ratio = (s->in[s->n - 1] ? s->in[s->n - 1]->ior : 1.0) / ior_here;
+        rt_interiors_push(s, id, in);
+    }
+    out->c = rgb1(0);
+    out->t = 0.0;
+    if (fabs(ratio - 1.0) < RT_EPS) {
+        nr.r.d = ray->r.d;
+        t->refracted_rays++;
+        rt_trace_ray(t, &nr, weight, true, out);
+        return false;
+    }
+    double cn = v3_dot(ray->r.d, n);
+    V3 ln;
+    if (cn <= 0.0) {
+        ln = n;
+        cn = -cn;
+    } else
+        ln = v3_neg(n);
+    double k = 1.0 + ratio * ratio * (cn * cn - 1.0);
+    if (k < 0.0) {
+        rt_reflect(t, ray, f, ipoint, n, rawn, weight, &out->c);
+        return true;
+    }
+    k = ratio * cn - sqrt(k);
+    nr.r.d = v3_norm(v3_add(v3_scale(ray->r.d, ratio), v3_scale(ln, k)));
+    t->refracted_rays++;
+    rt_trace_ray(t, &nr, weight, false, out);
+    return false;
+}
+
+/* ---- the lighted texture ---------------------------------------------------------------------- */
+
+/* POV's ComputeRelativeIOR: n(object)/n(outside) as seen by this ray. */
+static double relative_ior(const RtInteriors *s, const void *id, const RgInterior *in)
+{
+    double ior = in ? in->ior : 1.0;
+    if (s->n == 0)
+        return ior;
+    if (rt_interiors_has(s, id)) {
+        if (s->n == 1)
+            return 1.0 / ior;
+        return (s->in[s->n - 1] ? s->in[s->n - 1]->ior : 1.0) / ior;
+    }
+    return ior / (s->in[s->n - 1] ? s->in[s->n - 1]->ior : 1.0);
+}
+
+/* Distance fade of light travelling depth inside an interior (POV's fade_distance/fade_power). */
+static RtRGB fade(const RgInterior *in, double depth, int need_power)
+{
+    RtRGB a = rgb1(1.0);
+    if (!in || !(fabs(in->fade_distance) > RT_EPS))
+        return a;
+    if (need_power && !(in->fade_power > 0.0))
+        return a;
+    RtRGB fc = rgb_of(in->fade_color);
+    if (in->fade_power >= 1000) {
+        double d = depth / in->fade_distance;
+        return rgb(exp(-(1.0 - fc.r) * d), exp(-(1.0 - fc.g) * d), exp(-(1.0 - fc.b) * d));
+    }
+    double k = 1.0 + pow(depth / in->fade_distance, in->fade_power);
+    return rgb(fc.r + (1.0 - fc.r) / k, fc.g + (1.0 - fc.g) / k, fc.b + (1.0 - fc.b) / k);
+}
+
+typedef struct LayerRefl { double weight; RtRGB reflec; double reflex; const RgFinish *f; } LayerRefl;
+
+void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, V3 rawn,
+              double weight, RtSample *out)
+{
+    const RtCtx *c = t->c;
+    const RgObject *o = hit->obj;
+    const void *id;
+    const RgInterior *in;
+    rt_interiors_for(o, &id, &in);
+    double rel_ior = relative_ior(&ray->ins, id, in);
+    LightSlot slots[RT_LIGHT_CACHE];
+    int nl = c->scene->nlights < RT_LIGHT_CACHE ? c->scene->nlights : RT_LIGHT_CACHE;
+    for (int i = 0; i < nl; i++)
+        slots[i].ray_done = slots[i].shadow_done = 0;
+
+    LayerRefl lr[RT_MAX_LAYERS];
+    int nlayers = 0;
+    RtRGB res = rgb1(0), fil = rgb1(1.0);
+    double trans = 1.0, res_t = 0.0;
+    bool one_found = false;
+    V3 top_n = rawn;
+    bool lit = c->scene->nlights > 0;
+
+    for (const RgTexture *ly = tex; ly && trans > c->adc_bailout && nlayers < RT_MAX_LAYERS;
+         ly = ly->next_layer) {
+        V3 n = rawn;        /* normal perturbation: textures issue */
+        if (nlayers == 0)
+            top_n = n;
+        const RgFinish *f = ly->finish;
+        double new_w = weight * trans;
+        RgColor pc;
+        RtPigCtx pctx = {n, ray->r.d};
+        bool found = rt_pigment(ly->pigment, hit->p, &pctx, &pc);
+        one_found = one_found || found;
+        RtRGB pig = rgb_of(pc);
+
+        LayerRefl *L = &lr[nlayers++];
+        L->f = f;
+        L->weight = new_w;
+        L->reflex = f->reflection_exponent != 0.0 ? 1.0 / f->reflection_exponent : 1.0;
+        double cos_in = -v3_dot(ray->r.d, n);
+        L->reflec = reflectivity(f, &L->weight, cos_in, rel_ior);
+        L->reflec = metallic(L->reflec, f->reflection_metallic, pig, cos_in);
+
+        double att = c->legacy ? 1.0 - (pc.f * rgb_max(pig) + pc.t) : 1.0 - pc.f - pc.t;
+        RtRGB tmp = rgb_scale(rgb_mul(rgb_mul(pig, rgb_of(f->ambient)), c->ambient_light), att);
+        tmp = rgb_add(tmp, rgb_scale(rgb_mul(pig, rgb_of(f->emission)), att));
+        if (lit && (f->diffuse != 0.0 || f->diffuse_back != 0.0 || f->specular != 0.0 || f->phong != 0.0)) {
+            Fin fd;
+            fin_setup(&fd, f, c->legacy);
+            tmp = rgb_add(tmp, lights_on_layer(t, ray, hit, &fd, n, pig, att, slots));
+        }
+        res = rgb_add(res, rgb_mul(tmp, fil));
+
+        if (found) {
+            fil = rgb_mul(fil, rgb_add(rgb_scale(pig, pc.f), rgb1(pc.t)));
+            if (f->conserve_energy) {
+                RtRGB k = rgb_sub(rgb1(1.0), L->reflec);
+                fil = rgb_mul(fil, rgb(d_min(k.r, 1.0), d_min(k.g, 1.0), d_min(k.b, 1.0)));
+            }
+        }
+        trans = d_min(1.0, fabs(rgb_grey(fil)));
+    }
+
+    bool tir = false;
+    if (c->want_refraction && trans > c->adc_bailout) {
+        double w1 = rgb_max_abs(fil);
+        RtSample rs;
+        tir = refract(t, ray, tex->finish, id, in, hit->p, top_n, rawn, weight * w1, &rs);
+        RtRGB attc = rgb1(1.0);
+        if (rt_interiors_has(&ray->ins, id))
+            attc = fade(in, hit->t, 0);
+        if (tir)
+            res = rgb_add(res, rgb_mul(attc, rs.c));
+        else if (one_found) {
+            res = rgb_add(res, rgb_mul(rgb_mul(attc, rs.c), fil));
+            res_t = rgb_grey(attc) * rs.t * trans;
+        } else {
+            res = rgb_add(res, rgb_mul(attc, rs.c));
+            res_t = rgb_grey(attc) * rs.t;
+        }
+    }
+
+    if (c->want_reflection && !tir) {
+        /* with total internal reflection the reflection already came back through the
+         * refraction path (all layers share the unperturbed normal here) */
+        for (int i = 0; i < nlayers; i++) {
+            if (rgb_is_zero(lr[i].reflec))
+                continue;
+            RtRGB rc;
+            rt_reflect(t, ray, lr[i].f, hit->p, top_n, rawn, lr[i].weight, &rc);
+            if (lr[i].reflex != 1.0)
+                rc = rgb(pow(rc.r, lr[i].reflex), pow(rc.g, lr[i].reflex), pow(rc.b, lr[i].reflex));
+            res = rgb_add(res, rgb_mul(lr[i].reflec, rc));
+        }
+    }
+    out->c = rgb_add(out->c, res);
+    out->t += res_t;
+}
+
+/* ComputeShadowTexture: how much of the light one transparent texture lets through. */
+RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *in_id,
+                        const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth)
+{
+    RtRGB acc = rgb1(1.0);
+    for (const RgTexture *ly = tex; ly; ly = ly->next_layer) {
+        RgColor pc;
+        RtPigCtx pctx = {rawn, dir};
+        if (rt_pigment(ly->pigment, ipoint, &pctx, &pc))
+            acc = rgb_mul(acc, rgb_add(rgb_scale(rgb_of(pc), pc.f), rgb1(pc.t)));
+        if (in && in->caustics != 0.0) {
+            /* POV's fake caustics: the parsed value times 45 as an exponent */
+            double k = 1.0 + pow(fabs(v3_dot(rawn, dir)), in->caustics * 45.0);
+            acc = rgb_scale(acc, k);
+        }
+    }
+    if (rt_interiors_has(ray_ins, in_id))
+        acc = rgb_mul(acc, fade(in, depth, 1));
+    return acc;
+}

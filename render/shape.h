@@ -1,0 +1,56 @@
+/* shape.h — private to render/: the table of operations every primitive shape provides, and
+ * the object-level (CSG-aware) queries csg.c gives accel.c. */
+#ifndef PRT_SHAPE_H
+#define PRT_SHAPE_H
+
+#include <stdbool.h>
+#include "render/scene.h"
+
+#define RT_SH_MAX_ROOTS 4
+
+typedef struct RtRoot { double t; int sub; } RtRoot;   /* sub: which part (face, cap, ...) */
+
+/* Everything is in the object's own coordinates (before o->xf). The ray direction is not unit:
+ * t is the same parameter as along the caller's ray. */
+typedef struct RtShapeOps {
+    /* Roots with tmin < t < tmax (any order); returns count <= RT_SH_MAX_ROOTS. */
+    int (*isect)(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out);
+    V3 (*normal)(const RgObject *o, V3 p, int sub);     /* outward, not necessarily unit */
+    bool (*inside)(const RgObject *o, V3 p);            /* without RG_INVERSE */
+    bool (*bounds)(const RgObject *o, V3 *lo, V3 *hi);  /* false when unbounded */
+    double tol;                                         /* POV's per-shape depth tolerance */
+} RtShapeOps;
+
+extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_cone,
+    rt_shape_disc, rt_shape_quadric, rt_shape_torus;
+
+/* NULL for CSG kinds. */
+const RtShapeOps *rt_shape_ops(RgKind k);
+
+/* One intersection as seen in some space: n is outward (after inverse flips), not unit. */
+typedef struct RtIsect { double t; V3 n; const RgObject *obj; } RtIsect;
+
+/* Maps ray flags (RT_RAY_*) to the object flags (RG_NO_*) that make an object invisible. */
+unsigned rt_skip_mask(unsigned ray_flags);
+
+/* Per-scene lookup from CSG nodes with many children to a BVH over those children, built once
+ * (read-only afterwards, shared by all threads). NULL everywhere means "no index": linear. */
+typedef struct RtGeomCtx RtGeomCtx;
+RtGeomCtx *rt_geom_ctx_build(const RgScene *scene);
+void rt_geom_ctx_free(RtGeomCtx *g);
+
+/* Nearest hit of o (ray in o's parent space) with tmin < t < tmax; skip_mask from
+ * rt_skip_mask applies to o's union/merge descendants (o itself is checked by the caller). */
+bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, unsigned skip_mask,
+                    RtIsect *best, uint64_t *tests);
+
+/* Whether point p (o's parent space) is inside o; inv adds an extra inversion. */
+bool rt_obj_inside(const RtGeomCtx *g, const RgObject *o, bool inv, V3 p);
+
+/* Bounds of o in its parent space (false: unbounded). */
+bool rt_obj_bounds_parent(const RgObject *o, V3 *lo, V3 *hi);
+
+/* Bounds of the box lo..hi mapped through xf (lo/hi updated in place). */
+void rt_xform_bounds(const Xform *xf, V3 *lo, V3 *hi);
+
+#endif

@@ -1,0 +1,140 @@
+/* trace.c — the recursive ray: trace levels, adc_bailout, nearest hit, texture choice, background, interiors. */
+#include "render/trace.h"
+#include "render/tolerance.h"
+
+/* ---- interiors a ray is in ------------------------------------------------------------------- */
+
+/* The identity and parameters of an object's interior; objects without one share POV's default
+ * (ior 1, no fade) but are still told apart by the object itself. */
+void rt_interiors_for(const RgObject *o, const void **id, const RgInterior **in)
+{
+    *in = o->interior;
+    *id = o->interior ? (const void *)o->interior : (const void *)o;
+}
+
+bool rt_interiors_has(const RtInteriors *s, const void *id)
+{
+    for (int i = 0; i < s->n; i++)
+        if (s->id[i] == id)
+            return true;
+    return false;
+}
+
+bool rt_interiors_remove(RtInteriors *s, const void *id)
+{
+    for (int i = s->n - 1; i >= 0; i--) {
+        if (s->id[i] == id) {
+            for (int j = i; j + 1 < s->n; j++) {
+                s->id[j] = s->id[j + 1];
+                s->in[j] = s->in[j + 1];
+            }
+            s->n--;
+            return true;
+        }
+    }
+    return false;
+}
+
+void rt_interiors_push(RtInteriors *s, const void *id, const RgInterior *in)
+{
+    if (s->n < RT_MAX_INTERIORS) {
+        s->id[s->n] = id;
+        s->in[s->n] = in;
+        s->n++;
+    }
+}
+
+/* The camera may start inside objects (POV's InitRayContainerState): those interiors are where
+ * every primary ray begins. */
+void rt_trace_init_interiors(RtCtx *c)
+{
+    c->ncam_interiors = 0;
+    const RgScene *s = c->scene;
+    for (int i = 0; i < s->nobjects && c->ncam_interiors < RT_MAX_INTERIORS; i++) {
+        const RgObject *o = s->objects[i];
+        if (!o->interior)
+            continue;
+        if (rt_inside(o, s->camera.location)) {
+            c->cam_interiors[c->ncam_interiors] = o->interior;
+            c->cam_interior_ids[c->ncam_interiors] = o->interior;
+            c->ncam_interiors++;
+        }
+    }
+}
+
+/* ---- background ------------------------------------------------------------------------------- */
+
+static void sky(const RtCtx *c, const RtTRay *ray, RtSample *out)
+{
+    RgColor bg = c->scene->background;
+    if (c->legacy) {
+        if (ray->alpha_bg) {
+            out->c = rgb1(0);
+            out->t = 1.0;
+        } else {
+            out->c = rgb_of(bg);
+            out->t = bg.t;
+        }
+        return;
+    }
+    if (!ray->alpha_bg)
+        bg.f = bg.t = 0.0;
+    double att = 1.0 - bg.f - bg.t;
+    out->c = rgb_scale(rgb_of(bg), att);
+    out->t = d_min(1.0, fabs(rgb_grey(rgb_add(rgb_scale(rgb_of(bg), bg.f), rgb1(bg.t)))));
+}
+
+/* ---- the ray ----------------------------------------------------------------------------------- */
+
+static void texture_colour(RtThread *t, RtTRay *ray, const RtHit *h, double weight, RtSample *out)
+{
+    const RgObject *o = h->obj;
+    V3 rawn = h->n;
+    double nd = v3_dot(rawn, ray->r.d);
+    if (nd > 0.0)
+        rawn = v3_neg(rawn);
+    const RgTexture *tex = (nd > 0.0 && o->interior_tex) ? o->interior_tex : o->tex;
+    if (!tex)
+        return;
+    rt_shade(t, ray, h, tex, rawn, weight, out);
+}
+
+double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtSample *out)
+{
+    const RtCtx *c = t->c;
+    out->c = rgb1(0);
+    out->t = 0.0;
+    if (t->level >= c->max_level || weight < c->adc_bailout)
+        return HUGE_VAL;
+    unsigned flags = (ray->hist & RT_HIST_REFLECTED) ? RT_RAY_REFLECT : RT_RAY_CAMERA;
+    RtHit h;
+    bool found = rt_intersect(c->accel, &ray->r, TOL_MIN_ISECT, HUGE_VAL, flags, &h);
+    if (!continued)
+        t->level++;
+    if (found)
+        texture_colour(t, ray, &h, weight, out);
+    else
+        sky(c, ray, out);
+    if (!continued)
+        t->level--;
+    return found ? h.t : HUGE_VAL;
+}
+
+void rt_trace_sample(RtThread *t, double px, double py, RtSample *out)
+{
+    const RtCtx *c = t->c;
+    RtTRay ray;
+    rt_camera_ray(&c->scene->camera, c->width, c->height, px, py, &ray.r);
+    ray.kind = RT_KIND_PRIMARY;
+    ray.hist = 0;
+    ray.alpha_bg = c->opt->alpha;
+    ray.ins.n = 0;
+    for (int i = 0; i < c->ncam_interiors; i++)
+        rt_interiors_push(&ray.ins, c->cam_interior_ids[i], c->cam_interiors[i]);
+    /* crand draws from a stream that depends only on where the sample is */
+    uint64_t key = ((uint64_t)(uint32_t)(int32_t)floor(px * 4096.0) << 32) ^ (uint32_t)(int32_t)floor(py * 4096.0);
+    t->rng = rt_hash64(key ^ 0x5bd1e995u);
+    t->level = 0;
+    t->camera_rays++;
+    rt_trace_ray(t, &ray, 1.0, false, out);
+}

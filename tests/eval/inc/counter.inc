@@ -1,0 +1,2 @@
+// counter.inc — used by include.test
+#declare Count = Count + 1;

@@ -1,0 +1,2 @@
+// inner.inc — used by include.test
+#declare FromInner = 1;

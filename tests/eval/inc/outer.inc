@@ -1,0 +1,3 @@
+// outer.inc — used by include.test
+#include "inner.inc"
+#declare FromOuter = 2;

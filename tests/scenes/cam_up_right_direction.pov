@@ -1,0 +1,11 @@
+// prt-test: +W160 +H120
+// tests: camera with explicit direction (length sets the zoom), up and right vectors (non-default aspect squashes the image), right-handed flip via right -x
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 1.5, -5> direction <0, 0, 1.5> up <0, 1, 0> right <-1, 0, 0> look_at <0, 0.8, 0> }
+light_source { <-4, 8, -6> color rgb 1 }
+plane { y, 0 pigment { rgb <0.6, 0.7, 0.5> } }
+background { rgb <0.4, 0.6, 0.9> }
+sphere { <0, 0.8, 0>, 0.8 pigment { rgb <0.9, 0.3, 0.2> } }
+box { <-2, 0, 1>, <-1.2, 1.6, 1.8> pigment { rgb <0.2, 0.5, 0.9> } }
+cylinder { <1.5, 0, 1>, <1.5, 2, 1>, 0.3 pigment { rgb <0.9, 0.9, 0.2> } }
