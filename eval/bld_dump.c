@@ -1,4 +1,15 @@
 /* bld_dump.c — stable text dump of a render graph (RgScene) for --dump-graph and the tests. */
+/* Format (one entity per line, two-space indentation for what belongs to the line above):
+ *   camera KIND location V direction V right V up V      (the resolved RgCamera)
+ *   globals max_trace_level N adc_bailout F ambient_light RGB [assumed_gamma F] ...
+ *   background RGBFT [(default)]
+ *   light KIND POS color RGB [point_at V radius F falloff F tightness F] [flags]
+ *   SHAPE PARAMS [flags] [xf [ m00 m01 m02 m03; m10 ...; m20 ... ]]   per top-level object
+ *     texture [layer N]      (top layer first; `pigment RGBFT [xf]`, `normal KW amount`,
+ *                             `finish` with only the terms that differ from POV's defaults)
+ *     interior_texture / interior ior F ... / clipped_by / bounded_by (objects below them)
+ *     CSG children
+ * Numbers are %.6g with -0 and |x| < 5e-13 printed as 0. */
 #include <stdio.h>
 #include <string.h>
 #include <math.h>
