@@ -26,6 +26,12 @@ typedef struct BldObj {
     int nlights;
 } BldObj;
 
+/* Every RgLight the builders make is the first member of a BldLight. */
+typedef struct BldLight {
+    RgLight l;
+    RgObject *looks_like;   /* looks_like object (moved with the light, no_shadow), or NULL */
+} BldLight;
+
 typedef struct BldFinish {
     RgFinish f;
     double old_ior;         /* `finish { ior }` (deprecated): -1 when not given */
@@ -50,7 +56,6 @@ enum {
     BLD_WARN_NORMAL = 1u << 0,
     BLD_WARN_AREA = 1u << 1,
     BLD_WARN_MEDIA = 1u << 2,
-    BLD_WARN_LOOKS_LIKE = 1u << 3,
     BLD_WARN_PHOTONS = 1u << 4,
     BLD_WARN_IRID = 1u << 5
 };
@@ -67,6 +72,7 @@ int bld_is_object_kw(int kw);
 /* Builds an object block (shape, CSG, object{}, light_source) into a V_OBJECT or V_LIGHT. */
 void bld_object_value(Ev *ev, const Ast *block, Value *out);
 RgObject *bld_obj_copy(Ev *ev, const RgObject *o);
+RgLight *bld_light_copy(Ev *ev, const RgLight *l);   /* with its looks_like object */
 /* Places a built object at top level: push-down, default texture, lights to the scene. */
 void bld_place_object(Ev *ev, RgObject *o);
 void bld_place_light(Ev *ev, const RgLight *l);
@@ -79,7 +85,7 @@ RgNormal *bld_normal(Ev *ev, const Ast *block, const RgNormal *base);
 /* texture { ... }: a layer chain (top first). */
 RgTexture *bld_texture(Ev *ev, const Ast *block);
 RgInterior *bld_interior(Ev *ev, const Ast *block, const RgInterior *base);
-BldMaterial *bld_material(Ev *ev, const Ast *block);
+BldMaterial *bld_material(Ev *ev, const Ast *block, const BldMaterial *base);
 RgTexture *bld_tex_copy_layer(Ev *ev, const RgTexture *t);  /* one layer, next kept */
 RgTexture *bld_tex_copy_chain(Ev *ev, const RgTexture *t);
 RgTexture *bld_default_texture(Ev *ev);                     /* fresh copy of #default */
@@ -101,7 +107,7 @@ Xform *bld_xf_dup(Ev *ev, const Xform *t);
 void bld_xf_apply(Ev *ev, Xform **slot, const Xform *t);
 void bld_xf_object(Ev *ev, RgObject *o, const Xform *t);
 RgTexture *bld_xf_texture(Ev *ev, const RgTexture *tex, const Xform *t);  /* copies */
-void bld_xf_light(RgLight *l, const Xform *t);
+void bld_xf_light(Ev *ev, RgLight *l, const Xform *t);   /* and its looks_like */
 RgPigment *bld_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t);   /* copies */
 RgNormal *bld_xf_normal(Ev *ev, const RgNormal *n, const Xform *t);      /* copies */
 

@@ -472,12 +472,15 @@ static RgTexture *link_layers(Ev *ev, RgTexture *top, RgTexture *below)
     return r;
 }
 
-/* material { [MATERIAL_IDENT] texture {...}... interior_texture {...} interior {...} TRANSFORMS } */
-BldMaterial *bld_material(Ev *ev, const Ast *block)
+/* material { [MATERIAL_IDENT] texture {...}... interior_texture {...} interior {...} TRANSFORMS }
+ * On an object it starts from the object's texture, interior texture and interior (as in
+ * POV-Ray: textures given in it are layered over the object's, interior items modify its). */
+BldMaterial *bld_material(Ev *ev, const Ast *block, const BldMaterial *base)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
     BldMaterial *m = bld_alloc(ev, sizeof *m);
+    if (base) *m = *base;
     Value v;
     if (bld_peek_value_of(ev, &c, V_MATERIAL, &v)) *m = *(BldMaterial *)v.u.p;
     const Ast *it;
@@ -491,7 +494,7 @@ BldMaterial *bld_material(Ev *ev, const Ast *block)
         if (it->kind == A_BLOCK && it->op == K_texture) {
             m->tex = link_layers(ev, bld_texture(ev, it), m->tex);
         } else if (it->kind == A_BLOCK && it->op == K_interior_texture) {
-            m->itex = bld_texture(ev, it);
+            m->itex = link_layers(ev, bld_texture(ev, it), m->itex);
         } else if (it->kind == A_BLOCK && it->op == K_interior) {
             m->inter = bld_interior(ev, it, m->inter);
         } else {

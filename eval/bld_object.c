@@ -58,11 +58,12 @@ static void add_light(Ev *ev, RgObject *o, RgLight *l)
     b->lights = n;
 }
 
-static RgLight *light_copy(Ev *ev, const RgLight *l)
+RgLight *bld_light_copy(Ev *ev, const RgLight *l)
 {
-    RgLight *r = bld_alloc(ev, sizeof *r);
-    *r = *l;
-    return r;
+    BldLight *r = bld_alloc(ev, sizeof *r);
+    *r = *(const BldLight *)l;
+    if (r->looks_like) r->looks_like = bld_obj_copy(ev, r->looks_like);
+    return &r->l;
 }
 
 static RgObject **objs_copy(Ev *ev, RgObject *const *v, int n)
@@ -87,7 +88,7 @@ RgObject *bld_obj_copy(Ev *ev, const RgObject *o)
     else r->bound = objs_copy(ev, o->bound, o->nbound);
     if (src->nlights) {
         b->lights = bld_alloc(ev, sizeof *b->lights * (size_t)src->nlights);
-        for (int i = 0; i < src->nlights; i++) b->lights[i] = light_copy(ev, src->lights[i]);
+        for (int i = 0; i < src->nlights; i++) b->lights[i] = bld_light_copy(ev, src->lights[i]);
     }
     return r;
 }
@@ -208,7 +209,7 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
             o->tex = layer_over(ev, bld_texture(ev, it), o->tex);
             return 1;
         case K_interior_texture:
-            o->interior_tex = bld_texture(ev, it);
+            o->interior_tex = layer_over(ev, bld_texture(ev, it), o->interior_tex);
             return 1;
         case K_pigment: {
             RgTexture *t = plain_layer(ev, o);
@@ -229,10 +230,11 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
             o->interior = bld_interior(ev, it, o->interior);
             return 1;
         case K_material: {
-            BldMaterial *m = bld_material(ev, it);
-            if (m->tex) o->tex = layer_over(ev, m->tex, o->tex);
-            if (m->itex) o->interior_tex = m->itex;
-            if (m->inter) o->interior = m->inter;
+            BldMaterial base = {o->tex, o->interior_tex, o->interior};
+            BldMaterial *m = bld_material(ev, it, &base);
+            o->tex = m->tex;
+            o->interior_tex = m->itex;
+            o->interior = m->inter;
             return 1;
         }
         case K_clipped_by: {
@@ -481,7 +483,7 @@ static void light_modifiers(Ev *ev, EvCursor *c, RgLight *l)
     const Ast *it;
     Xform xf;
     while ((it = ev_next(ev, c))) {
-        if (bld_xform_item(ev, c, it, &xf)) { bld_xf_light(l, &xf); continue; }
+        if (bld_xform_item(ev, c, it, &xf)) { bld_xf_light(ev, l, &xf); continue; }
         if (it->kind == A_KW || it->kind == A_BLOCK)
             ev_error(ev, it->span, "'%s' cannot be used with a light_source", kw_name(it->op));
         bld_unexpected(ev, it, "object");
@@ -501,7 +503,7 @@ static void object_block(Ev *ev, const Ast *block, Value *out)
     } else if (ev_is_expr(it)) {
         ev_eval(ev, it, &v);
         if (v.kind == V_OBJECT) v.u.obj = bld_obj_copy(ev, v.u.obj);
-        else if (v.kind == V_LIGHT) v.u.p = light_copy(ev, (RgLight *)v.u.p);
+        else if (v.kind == V_LIGHT) v.u.p = bld_light_copy(ev, (RgLight *)v.u.p);
         else ev_error(ev, it->span, "expected an object identifier, not a %s", ev_kind_name(v.kind));
     } else {
         ev_error(ev, it->span, "object {} needs an object identifier or an object first");
@@ -579,6 +581,7 @@ static void take_lights(Ev *ev, RgObject *o)
     for (int i = 0; i < o->nkids; i++) take_lights(ev, o->kids[i]);
 }
 
+/* A placed light goes to scene->lights; its looks_like object (if any) is placed as an object. */
 void bld_place_light(Ev *ev, const RgLight *l)
 {
     RgScene *s = ev->scene;
@@ -586,6 +589,8 @@ void bld_place_light(Ev *ev, const RgLight *l)
     if (s->nlights) memcpy(nl, s->lights, sizeof *nl * (size_t)s->nlights);
     nl[s->nlights++] = *l;
     s->lights = nl;
+    RgObject *ll = ((const BldLight *)l)->looks_like;
+    if (ll) bld_place_object(ev, ll);
 }
 
 void bld_place_object(Ev *ev, RgObject *o)

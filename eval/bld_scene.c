@@ -299,6 +299,34 @@ void bld_resolve_camera(const BldCamera *in, RgCamera *out)
 
 /* ---- light_source ------------------------------------------------------------------------ */
 
+/* looks_like { OBJECT }: the object, made no_shadow and moved to the light's position (POV-Ray;
+ * checked with the oracle: later light transforms move and turn it too). */
+static RgObject *looks_like(Ev *ev, const Ast *block, V3 pos)
+{
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    const Ast *it = ev_next(ev, &c);
+    Value v;
+    if (it && it->kind == A_BLOCK && bld_is_object_kw(it->op)) {
+        bld_object_value(ev, it, &v);
+    } else if (it && ev_is_expr(it)) {
+        ev_eval(ev, it, &v);
+        if (v.kind == V_OBJECT) v.u.obj = bld_obj_copy(ev, v.u.obj);
+    } else {
+        ev_error(ev, it ? it->span : block->span, "looks_like needs an object");
+    }
+    if (v.kind != V_OBJECT)
+        ev_error(ev, it->span, "looks_like needs an object, not a %s", ev_kind_name(v.kind));
+    const Ast *extra = ev_next(ev, &c);
+    if (extra) bld_unexpected(ev, extra, "looks_like");
+    RgObject *o = v.u.obj;
+    o->flags |= RG_NO_SHADOW;
+    Xform t;
+    xf_translate(&t, pos);
+    bld_xf_object(ev, o, &t);
+    return o;
+}
+
 /* light_source { <Location>, COLOR [spotlight | parallel | shadowless] [point_at V]
  *   [radius F] [falloff F] [tightness F] [fade_distance F] [fade_power F]
  *   [media_interaction B] [media_attenuation B] [area_light ...] [looks_like {}] TRANSFORMS }
@@ -309,10 +337,12 @@ RgLight *bld_light(Ev *ev, const Ast *block)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
-    RgLight *l = bld_alloc(ev, sizeof *l);
+    BldLight *bl = bld_alloc(ev, sizeof *bl);
+    RgLight *l = &bl->l;
     Value iv;
     if (bld_peek_value_of(ev, &c, V_LIGHT, &iv)) {
-        *l = *(const RgLight *)iv.u.p;
+        l = bld_light_copy(ev, (const RgLight *)iv.u.p);
+        bl = (BldLight *)l;
     } else {
         l->kind = RG_LIGHT_POINT;
         l->pos = ev_next_vector(ev, &c);
@@ -325,11 +355,13 @@ RgLight *bld_light(Ev *ev, const Ast *block)
     const Ast *it;
     Xform xf;
     while ((it = ev_next(ev, &c))) {
-        if (bld_xform_item(ev, &c, it, &xf)) { bld_xf_light(l, &xf); continue; }
+        if (bld_xform_item(ev, &c, it, &xf)) { bld_xf_light(ev, l, &xf); continue; }
         if (it->kind == A_BLOCK) {
             switch (it->op) {
             case K_looks_like:
-                bld_warn_once(ev, BLD_WARN_LOOKS_LIKE, it->span, "looks_like is not rendered yet (ignored)");
+                if (bl->looks_like)
+                    ev_error(ev, it->span, "only one looks_like is allowed in a light_source");
+                bl->looks_like = looks_like(ev, it, l->pos);
                 continue;
             case K_projected_through:
                 ev_warning(ev, it->span, "projected_through is not supported yet (ignored)");
@@ -551,7 +583,7 @@ void bld_block_value(Ev *ev, const Ast *block, Value *out)
     case K_finish: out->kind = V_FINISH; out->u.fin = bld_finish_block(ev, block, NULL); return;
     case K_texture: out->kind = V_TEXTURE; out->u.tex = bld_texture(ev, block); return;
     case K_interior: out->kind = V_INTERIOR; out->u.inter = bld_interior(ev, block, NULL); return;
-    case K_material: out->kind = V_MATERIAL; out->u.p = bld_material(ev, block); return;
+    case K_material: out->kind = V_MATERIAL; out->u.p = bld_material(ev, block, NULL); return;
     case K_transform: out->kind = V_TRANSFORM; out->u.xf = bld_transform_block(ev, block); return;
     case K_camera: {
         BldCamera *cam = bld_alloc(ev, sizeof *cam);

@@ -137,10 +137,12 @@ RgTexture *bld_xf_texture(Ev *ev, const RgTexture *tex, const Xform *t)
     return r;
 }
 
-void bld_xf_light(RgLight *l, const Xform *t)
+void bld_xf_light(Ev *ev, RgLight *l, const Xform *t)
 {
     l->pos = xf_point(t, l->pos);
     l->point_at = xf_point(t, l->point_at);
+    RgObject *ll = ((BldLight *)l)->looks_like;
+    if (ll) bld_xf_object(ev, ll, t);
 }
 
 /* Moves the world-space parts of a subtree (textures, lights) without touching its xf. */
@@ -149,7 +151,7 @@ static void xf_world_parts(Ev *ev, RgObject *o, const Xform *t)
     BldObj *b = (BldObj *)o;
     if (o->tex) o->tex = bld_xf_texture(ev, o->tex, t);
     if (o->interior_tex) o->interior_tex = bld_xf_texture(ev, o->interior_tex, t);
-    for (int i = 0; i < b->nlights; i++) bld_xf_light(b->lights[i], t);
+    for (int i = 0; i < b->nlights; i++) bld_xf_light(ev, b->lights[i], t);
     for (int i = 0; i < o->nkids; i++) xf_world_parts(ev, o->kids[i], t);
 }
 

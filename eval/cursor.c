@@ -73,8 +73,8 @@ static void level_end(Ev *ev, EvCursor *c)
         if (k >= sw->nkids) { c->depth--; return; }
         const Ast *cl = sw->kids[k];
         const Ast *body = cl->op == 0 ? cl->kids[1] : cl->op == 1 ? cl->kids[2] : cl->kids[0];
-        L->items = (const Ast *const *)body->kids;
-        L->n = body->nkids;
+        L->items = body ? (const Ast *const *)body->kids : NULL;
+        L->n = body ? body->nkids : 0;
         L->i = 0;
         L->aux = (int)k;
         return;
@@ -118,8 +118,8 @@ const Ast *ev_next(Ev *ev, EvCursor *c)
                     const Ast *m = v->u.macro;
                     ev_macro_enter(ev, it, m);
                     const Ast *body = m->kids[m->op];
-                    ev_cursor_push(ev, c, (const Ast *const *)body->kids, body->nkids, LV_MACRO,
-                                   it, 0);
+                    ev_cursor_push(ev, c, body ? (const Ast *const *)body->kids : NULL,
+                                   body ? body->nkids : 0, LV_MACRO, it, 0);
                     continue;
                 }
             }

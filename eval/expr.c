@@ -360,6 +360,7 @@ static void directive_value(Ev *ev, const Ast *e, Value *out)
 void ev_eval(Ev *ev, const Ast *e, Value *out)
 {
     Value a, b;
+    if (!e) ev_error(ev, (Span){SRC_NONE, 0, 0}, "internal error: a missing expression");
     switch (e->kind) {
     case A_NUM: ev_set_float(out, e->num); return;
     case A_STR:

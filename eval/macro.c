@@ -63,9 +63,10 @@ void ev_macro_value(Ev *ev, const Ast *call, const Ast *m, Value *out)
     ev_macro_enter(ev, call, m);
     const Ast *body = m->kids[m->op];
     EvCursor *c = ev_vcursor_get(ev);
-    c->block = body->span;
+    c->block = body ? body->span : call->span;
     c->last = call->span;
-    ev_cursor_push(ev, c, (const Ast *const *)body->kids, body->nkids, LV_MACRO, call, 1);
+    ev_cursor_push(ev, c, body ? (const Ast *const *)body->kids : NULL, body ? body->nkids : 0,
+                   LV_MACRO, call, 1);
     char what[160];
     snprintf(what, sizeof what, "macro '%s'", m->str);
     int n = ev_cursor_one_value(ev, c, call->span, what, out);

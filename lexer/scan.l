@@ -158,6 +158,8 @@ int lex_start(LexState *ls, uint32_t from, void **scanner)
 {
     yyscan_t sc;
     if (prt_yylex_init_extra(ls, &sc)) return -1;
+    if (from == 0 && ls->len >= 3 && memcmp(ls->text, "\xEF\xBB\xBF", 3) == 0)
+        from = 3; /* a UTF-8 byte order mark */
     uint32_t n = ls->len - from;
     ls->buf = malloc((size_t)n + 2);
     if (!ls->buf) abort();

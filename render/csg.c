@@ -589,10 +589,31 @@ static bool local_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return any;
 }
 
+/* A sphere under a rotation/uniform scale keeps an exact box (centre +- r s), as POV-Ray's
+ * does; under other transforms the transformed cube is used (POV's ellipsoid mode). */
+static bool sphere_similarity_bounds(const RgObject *o, V3 *lo, V3 *hi)
+{
+    const double (*m)[4] = o->xf->m;
+    double s2 = m[0][0] * m[0][0] + m[1][0] * m[1][0] + m[2][0] * m[2][0];
+    for (int i = 0; i < 3; i++)
+        for (int j = i; j < 3; j++) {
+            double d = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+            if (fabs(d - (i == j ? s2 : 0.0)) > 1e-12 * s2)
+                return false;
+        }
+    V3 c = xf_point(o->xf, o->u.sphere.center);
+    double r = fabs(o->u.sphere.radius) * sqrt(s2);
+    *lo = v3(c.x - r, c.y - r, c.z - r);
+    *hi = v3(c.x + r, c.y + r, c.z + r);
+    return true;
+}
+
 bool rt_obj_bounds_parent(const RgObject *o, V3 *lo, V3 *hi)
 {
     bool ok = local_bounds(o, lo, hi);
-    if (ok) {
+    if (ok && o->kind == RG_SPHERE && o->xf && sphere_similarity_bounds(o, lo, hi)) {
+        /* exact already */
+    } else if (ok) {
         if (lo->x > hi->x || lo->y > hi->y || lo->z > hi->z) {
             *hi = *lo = v3(d_min(lo->x, hi->x), d_min(lo->y, hi->y), d_min(lo->z, hi->z));
         }

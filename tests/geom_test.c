@@ -879,6 +879,54 @@ static void test_grazing(void **st)
 }
 
 
+static void test_bounds(void **st)
+{
+    (void)st;
+    V3 lo, hi;
+    RgObject *s = mk_sphere(v3(1, 0, 0), 0.5);
+    Xform *x = new_xf(), step;
+    xf_rotate(x, v3(10, 20, 30));
+    xf_scale(&step, v3(2, 2, 2));
+    xf_compose(x, x, &step);
+    s->xf = x;
+    assert_true(rt_object_bounds(s, &lo, &hi));        /* similarity: exact, as POV */
+    V3 c = xf_point(x, v3(1, 0, 0));
+    assert_v3_near(lo, v3(c.x - 1, c.y - 1, c.z - 1), 1e-12);
+    assert_v3_near(hi, v3(c.x + 1, c.y + 1, c.z + 1), 1e-12);
+    RgObject *b = mk_box(v3(-1, -1, -1), v3(1, 1, 1));
+    Xform *bx = new_xf();
+    xf_rotate(bx, v3(0, 45, 0));
+    b->xf = bx;
+    assert_true(rt_object_bounds(b, &lo, &hi));
+    assert_true(fabs(hi.x - sqrt(2)) < 1e-12 && fabs(hi.y - 1) < 1e-12);
+    RgObject *a = mk_sphere(v3(0, 0, 0), 1), *c2 = mk_sphere(v3(3, 0, 0), 1);
+    RgObject *u = mk_csg(RG_UNION, 2, a, c2);
+    assert_true(rt_object_bounds(u, &lo, &hi));
+    assert_v3_near(lo, v3(-1, -1, -1), 0);
+    assert_v3_near(hi, v3(4, 1, 1), 0);
+    RgObject *in = mk_csg(RG_INTERSECTION, 2, a, mk_sphere(v3(1, 0, 0), 1));
+    assert_true(rt_object_bounds(in, &lo, &hi));
+    assert_v3_near(lo, v3(0, -1, -1), 0);
+    assert_v3_near(hi, v3(1, 1, 1), 0);
+    RgObject *df = mk_csg(RG_DIFFERENCE, 2, a, c2);
+    assert_true(rt_object_bounds(df, &lo, &hi));
+    assert_v3_near(hi, v3(1, 1, 1), 0);
+    RgObject *pl = new_obj(RG_PLANE);
+    pl->u.plane.normal = v3(0, 1, 0);
+    RgObject *up = mk_csg(RG_UNION, 2, a, pl);
+    assert_false(rt_object_bounds(up, &lo, &hi));
+    assert_true(lo.x == -HUGE_VAL && hi.z == HUGE_VAL);
+    RgObject *t = new_obj(RG_TORUS);
+    t->u.torus.major = 2;
+    t->u.torus.minor = 0.5;
+    assert_true(rt_object_bounds(t, &lo, &hi));
+    assert_v3_near(hi, v3(2.5, 0.5, 2.5), 0);
+    RgObject *cy = mk_cone(RG_CYLINDER, v3(0, 0, 0), 1, v3(0, 2, 0), 0, 0);
+    assert_true(rt_object_bounds(cy, &lo, &hi));
+    assert_v3_near(lo, v3(-1, 0, -1), 1e-12);
+    assert_v3_near(hi, v3(1, 2, 1), 1e-12);
+}
+
 /* Big CSG nodes get a BVH over their children: results must equal the linear ones. */
 static void test_indexed_csg(void **st)
 {
@@ -972,6 +1020,7 @@ int main(void)
         cmocka_unit_test_setup(test_inverse_clip_bound, setup),
         cmocka_unit_test_setup(test_intersection_plane_bounds, setup),
         cmocka_unit_test_setup(test_grazing, setup),
+        cmocka_unit_test_setup(test_bounds, setup),
         cmocka_unit_test_setup(test_max_dist_and_flags, setup),
         cmocka_unit_test_setup(test_big_union, setup),
         cmocka_unit_test_setup(test_bvh_vs_brute, setup),
