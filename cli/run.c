@@ -18,9 +18,6 @@
 #include "render/img.h"
 #include "render/render.h"
 
-/* Declared by the builders (eval/bld_dump.c): the --dump-graph text of a finished scene. */
-extern void bld_dump_scene(FILE *out, const RgScene *scene);
-
 #define PRT_STD_INCLUDE "/usr/share/povray-3.7/include"
 
 /* The one piece of process state: set by SIGINT/SIGTERM, read by the tracer through
@@ -252,6 +249,8 @@ int cli_run_render(const CliOptions *o)
 done:
     if (rc == 1 && diag_errors(diag) > 0 && !o->quiet)
         fprintf(stderr, "prt: %d error(s), nothing rendered\n", diag_errors(diag));
+    else if (rc == 1 && diag_errors(diag) == 0 && !pix)
+        fprintf(stderr, "prt: %s: the scene could not be evaluated\n", scene);
     free(pix);
     ev_free(ev);
     diag_free(diag);
@@ -292,9 +291,13 @@ int cli_run_dump(const CliOptions *o)
         } else {
             Arena *a = arena_new();
             Ast *ast = NULL;
-            if (prs_parse(a, src, diag, id, &ast) == PRS_OK && diag_errors(diag) == 0) {
+            PrsStatus ps = prs_parse(a, src, diag, id, &ast);
+            if (ps == PRS_OK && diag_errors(diag) == 0) {
                 ast_dump(stdout, ast, src);
                 rc = 0;
+            } else if (diag_errors(diag) == 0) {
+                fprintf(stderr, "prt: %s: %s\n", scene,
+                        ps == PRS_INCOMPLETE ? "unexpected end of file" : "syntax error");
             }
             arena_free(a);
         }

@@ -41,6 +41,26 @@ int bld_is_object_kw(int kw)
     }
 }
 
+/* Arena arrays grow by doubling: room for element n is made when n is 0 or a power of two
+ * (capacity is then the next power of two, at least 4), so appending is amortised O(1). */
+static void *grow(Ev *ev, void *v, int n, size_t elem)
+{
+    if (n >= 4 && (n & (n - 1)) != 0) return v;
+    if (n > 0 && n < 4) return v;
+    size_t cap = n ? (size_t)n * 2 : 4;
+    void *r = bld_alloc(ev, elem * cap);
+    if (n) memcpy(r, v, elem * (size_t)n);
+    return r;
+}
+
+/* The capacity grow() assumes for an array of n elements made elsewhere (copies). */
+static size_t cap_for(int n)
+{
+    size_t c = 4;
+    while (c < (size_t)n) c *= 2;
+    return c;
+}
+
 static RgObject *new_obj(Ev *ev, RgKind kind, Span span)
 {
     BldObj *b = bld_alloc(ev, sizeof *b);
@@ -52,10 +72,8 @@ static RgObject *new_obj(Ev *ev, RgKind kind, Span span)
 static void add_light(Ev *ev, RgObject *o, RgLight *l)
 {
     BldObj *b = (BldObj *)o;
-    RgLight **n = bld_alloc(ev, sizeof *n * (size_t)(b->nlights + 1));
-    if (b->nlights) memcpy(n, b->lights, sizeof *n * (size_t)b->nlights);
-    n[b->nlights++] = l;
-    b->lights = n;
+    b->lights = grow(ev, b->lights, b->nlights, sizeof *b->lights);
+    b->lights[b->nlights++] = l;
 }
 
 RgLight *bld_light_copy(Ev *ev, const RgLight *l)
@@ -69,7 +87,7 @@ RgLight *bld_light_copy(Ev *ev, const RgLight *l)
 static RgObject **objs_copy(Ev *ev, RgObject *const *v, int n)
 {
     if (!n) return NULL;
-    RgObject **r = bld_alloc(ev, sizeof *r * (size_t)n);
+    RgObject **r = bld_alloc(ev, sizeof *r * cap_for(n));
     for (int i = 0; i < n; i++) r[i] = bld_obj_copy(ev, v[i]);
     return r;
 }
@@ -87,7 +105,7 @@ RgObject *bld_obj_copy(Ev *ev, const RgObject *o)
     if (o->bound == o->clip) r->bound = r->clip;
     else r->bound = objs_copy(ev, o->bound, o->nbound);
     if (src->nlights) {
-        b->lights = bld_alloc(ev, sizeof *b->lights * (size_t)src->nlights);
+        b->lights = bld_alloc(ev, sizeof *b->lights * cap_for(src->nlights));
         for (int i = 0; i < src->nlights; i++) b->lights[i] = bld_light_copy(ev, src->lights[i]);
     }
     return r;
@@ -158,10 +176,8 @@ static RgObject **clip_bound_list(Ev *ev, const Ast *block, int other_kw, int *n
                      ev_kind_name(val.kind));
         if (has_texture(val.u.obj))
             ev_error(ev, it->span, "%s objects must not have a texture", kw_name(block->op));
-        RgObject **nv = bld_alloc(ev, sizeof *nv * (size_t)(cnt + 1));
-        if (cnt) memcpy(nv, v, sizeof *nv * (size_t)cnt);
-        nv[cnt++] = val.u.obj;
-        v = nv;
+        v = grow(ev, v, cnt, sizeof *v);
+        v[cnt++] = val.u.obj;
     }
     if (!cnt && !*link) ev_error(ev, block->span, "%s needs at least one object", kw_name(block->op));
     *n = cnt;
@@ -455,10 +471,8 @@ static void csg_add(Ev *ev, RgObject *o, Value *v, const Ast *it)
     kb->lights = NULL;
     kb->nlights = 0;
     if (k->kind >= RG_UNION && k->nkids == 0) return;
-    RgObject **nk = bld_alloc(ev, sizeof *nk * (size_t)(o->nkids + 1));
-    if (o->nkids) memcpy(nk, o->kids, sizeof *nk * (size_t)o->nkids);
-    nk[o->nkids++] = k;
-    o->kids = nk;
+    o->kids = grow(ev, o->kids, o->nkids, sizeof *o->kids);
+    o->kids[o->nkids++] = k;
 }
 
 /* union|merge|intersection|difference { OBJECTS... [OBJECT_MODIFIERS...] } */
@@ -585,10 +599,8 @@ static void take_lights(Ev *ev, RgObject *o)
 void bld_place_light(Ev *ev, const RgLight *l)
 {
     RgScene *s = ev->scene;
-    RgLight *nl = bld_alloc(ev, sizeof *nl * (size_t)(s->nlights + 1));
-    if (s->nlights) memcpy(nl, s->lights, sizeof *nl * (size_t)s->nlights);
-    nl[s->nlights++] = *l;
-    s->lights = nl;
+    s->lights = grow(ev, s->lights, s->nlights, sizeof *s->lights);
+    s->lights[s->nlights++] = *l;
     RgObject *ll = ((const BldLight *)l)->looks_like;
     if (ll) bld_place_object(ev, ll);
 }
@@ -600,14 +612,6 @@ void bld_place_object(Ev *ev, RgObject *o)
     Inherit none = {NULL, NULL, NULL, 0, -1};
     post(ev, o, none);
     RgScene *s = ev->scene;
-    /* amortised growth: capacity is the next power of two */
-    int n = s->nobjects;
-    if ((n & (n - 1)) == 0) {
-        int cap = n ? n * 2 : 8;
-        if (n < 8 && n) cap = 8;
-        RgObject **v = bld_alloc(ev, sizeof *v * (size_t)cap);
-        if (n) memcpy(v, s->objects, sizeof *v * (size_t)n);
-        s->objects = v;
-    }
+    s->objects = grow(ev, s->objects, s->nobjects, sizeof *s->objects);
     s->objects[s->nobjects++] = o;
 }

@@ -207,8 +207,8 @@ static int is_defined(Ev *ev, const Ast *a)
     ev_error(ev, a->span, "defined() needs an identifier");
 }
 
-uint32_t ev_rand_step(uint32_t *state);
-uint32_t ev_rand_step(uint32_t *state)
+/* POV-Ray's stream generator: a 32-bit LCG, x' = 1812433253 x + 12345, scaled to [0, 1]. */
+static uint32_t rand_step(uint32_t *state)
 {
     *state = *state * 1812433253u + 12345u;
     return *state;
@@ -219,7 +219,7 @@ double ev_rand_next(Ev *ev, int stream, Span at)
     EvCore *c = ev->core;
     if (stream < 0 || stream >= c->nrng)
         ev_error(ev, at, "rand: %d is not a random stream made by seed()", stream);
-    return (double)ev_rand_step(&c->rng[stream]) / 4294967295.0;
+    return (double)rand_step(&c->rng[stream]) / 4294967295.0;
 }
 
 static int new_stream(Ev *ev, double seedf)

@@ -144,6 +144,27 @@ int ev_run_ast(Ev *ev, const Ast *list)
     return rc;
 }
 
+Ast *ev_parsed_file(Ev *ev, uint32_t id, int *incomplete)
+{
+    EvCore *core = ev->core;
+    for (int i = 0; i < core->ninc; i++)
+        if (core->inc[i].file == id) return core->inc[i].ast;
+    Ast *ast = NULL;
+    PrsStatus st = prs_parse(ev->arena, ev->src, ev->diag, id, &ast);
+    if (incomplete) *incomplete = st == PRS_INCOMPLETE;
+    if (st != PRS_OK || !ast) return NULL;
+    if (core->ninc == core->capinc) {
+        core->capinc = core->capinc ? core->capinc * 2 : 16;
+        EvInc *ni = realloc(core->inc, sizeof(EvInc) * (size_t)core->capinc);
+        if (!ni) abort();
+        core->inc = ni;
+    }
+    core->inc[core->ninc].file = id;
+    core->inc[core->ninc].ast = ast;
+    core->ninc++;
+    return ast;
+}
+
 int ev_run_file(Ev *ev, const char *path)
 {
     uint32_t id;
@@ -152,28 +173,14 @@ int ev_run_file(Ev *ev, const char *path)
                    strerror(errno));
         return -1;
     }
-    EvCore *core = ev->core;
-    Ast *ast = NULL;
-    for (int i = 0; i < core->ninc; i++)
-        if (core->inc[i].file == id) ast = core->inc[i].ast;
+    int incomplete = 0;
+    Ast *ast = ev_parsed_file(ev, id, &incomplete);
     if (!ast) {
-        PrsStatus st = prs_parse(ev->arena, ev->src, ev->diag, id, &ast);
-        if (st != PRS_OK || !ast) {
-            if (st == PRS_INCOMPLETE && diag_errors(ev->diag) == 0)
-                diag_error(ev->diag, (Span){id, (uint32_t)src_get(ev->src, id)->len,
-                                            (uint32_t)src_get(ev->src, id)->len},
-                           "unexpected end of file");
-            return -1;
+        if (incomplete && diag_errors(ev->diag) == 0) {
+            uint32_t end = (uint32_t)src_get(ev->src, id)->len;
+            diag_error(ev->diag, (Span){id, end, end}, "unexpected end of file");
         }
-        if (core->ninc == core->capinc) {
-            core->capinc = core->capinc ? core->capinc * 2 : 16;
-            __typeof__(core->inc) ni = realloc(core->inc, sizeof(*core->inc) * (size_t)core->capinc);
-            if (!ni) abort();
-            core->inc = ni;
-        }
-        core->inc[core->ninc].file = id;
-        core->inc[core->ninc].ast = ast;
-        core->ninc++;
+        return -1;
     }
     return ev_run_ast(ev, ast);
 }

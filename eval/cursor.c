@@ -44,7 +44,8 @@ static void include_leave(Ev *ev)
 static void level_end(Ev *ev, EvCursor *c)
 {
     EvCore *core = ev->core;
-    __typeof__(c->lv[0]) *L = &c->lv[c->depth - 1];
+    int top = c->depth - 1;
+#define L (&c->lv[top])
     switch (L->kind) {
     case LV_WHILE:
         if (core->breaking) { core->breaking = 0; c->depth--; return; }
@@ -93,6 +94,7 @@ static void level_end(Ev *ev, EvCursor *c)
         c->depth--;
         return;
     }
+#undef L
 }
 
 const Ast *ev_next(Ev *ev, EvCursor *c)
@@ -100,9 +102,9 @@ const Ast *ev_next(Ev *ev, EvCursor *c)
     EvCore *core = ev->core;
     for (;;) {
         if (c->depth == 0) { core->breaking = 0; return NULL; }
-        __typeof__(c->lv[0]) *L = &c->lv[c->depth - 1];
-        if (core->breaking || L->i >= L->n) { level_end(ev, c); continue; }
-        const Ast *it = L->items[L->i++];
+        int top = c->depth - 1;
+        if (core->breaking || c->lv[top].i >= c->lv[top].n) { level_end(ev, c); continue; }
+        const Ast *it = c->lv[top].items[c->lv[top].i++];
         if (!it) continue;
         switch (it->kind) {
         case A_SEMI: continue;

@@ -18,6 +18,21 @@ static void push_list(Ev *ev, EvCursor *c, Ast *const *slot, int kind, const Ast
         ev_cursor_push(ev, c, (const Ast *const *)slot, 1, kind, node, aux);
 }
 
+/* Puts the layer chain `top` over `below` without changing either (they may be shared):
+ * the nodes of `top` are copied and the last copy points at `below`. */
+static RgTexture *layer_texture(Ev *ev, RgTexture *below, const RgTexture *top)
+{
+    RgTexture *head = NULL, **link = &head;
+    for (const RgTexture *t = top; t; t = t->next_layer) {
+        RgTexture *n = arena_alloc(ev->arena, sizeof *n);
+        *n = *t;
+        *link = n;
+        link = &n->next_layer;
+    }
+    *link = below;
+    return head ? head : below;
+}
+
 /* #declare / #local: target = value */
 void ev_do_declare(Ev *ev, const Ast *n)
 {
@@ -39,6 +54,14 @@ void ev_do_declare(Ev *ev, const Ast *n)
         ev_cursor_push(ev, &c, (const Ast *const *)&n->kids[1], 1, LV_LIST, NULL, 0);
     ev_next_value(ev, &c, &v);
     const Ast *extra = ev_next(ev, &c);
+    /* `#declare T = texture {A} texture {B} ...`: a layered texture, B on top of A */
+    while (extra && v.kind == V_TEXTURE && extra->kind == A_BLOCK && extra->op == K_texture) {
+        Value top;
+        bld_block_value(ev, extra, &top);
+        if (top.kind != V_TEXTURE) break;
+        v.u.tex = layer_texture(ev, v.u.tex, top.u.tex);
+        extra = ev_next(ev, &c);
+    }
     if (extra) {
         if (extra->kind == A_KW || extra->kind == A_BLOCK)
             ev_error(ev, extra->span, "unexpected '%s' after the value of %s",
@@ -87,7 +110,6 @@ assign:
 
 Ast *ev_include_ast(Ev *ev, const Ast *n, uint32_t *file_out)
 {
-    EvCore *core = ev->core;
     const char *name = ev_string(ev, n->kids[0]);
     const SrcFile *from = n->span.file != SRC_NONE ? src_get(ev->src, n->span.file) : NULL;
     char *path = src_find(ev->src, name, from ? from->path : NULL);
@@ -100,26 +122,15 @@ Ast *ev_include_ast(Ev *ev, const Ast *n, uint32_t *file_out)
     }
     free(path);
     *file_out = id;
-    for (int i = 0; i < core->ninc; i++)
-        if (core->inc[i].file == id) return core->inc[i].ast;
-    Ast *ast = NULL;
     diag_push_trail(ev->diag, n->span, "included from here");
-    PrsStatus st = prs_parse(ev->arena, ev->src, ev->diag, id, &ast);
+    int incomplete = 0;
+    Ast *ast = ev_parsed_file(ev, id, &incomplete);
     diag_pop_trail(ev->diag);
-    if (st != PRS_OK || !ast) {
-        if (st == PRS_INCOMPLETE)
+    if (!ast) {
+        if (incomplete)
             ev_error(ev, n->span, "include file \"%s\" ends inside a block or directive", name);
         ev_abort(ev);
     }
-    if (core->ninc == core->capinc) {
-        core->capinc = core->capinc ? core->capinc * 2 : 16;
-        __typeof__(core->inc) ni = realloc(core->inc, sizeof(*core->inc) * (size_t)core->capinc);
-        if (!ni) abort();
-        core->inc = ni;
-    }
-    core->inc[core->ninc].file = id;
-    core->inc[core->ninc].ast = ast;
-    core->ninc++;
     return ast;
 }
 

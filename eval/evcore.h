@@ -51,13 +51,15 @@ struct EvFunc {
     Xform *xf;                  /* `function { transform { ... } }`: a vector function */
 };
 
+typedef struct EvInc { uint32_t file; Ast *ast; } EvInc;   /* parsed include file */
+
 #define EV_MAX_FRAMES 1100
 #define EV_MACRO_DEPTH_MAX 1000
 
 struct EvCore {
     Frame *frames;
     int nframes, capframes;
-    struct { uint32_t file; Ast *ast; } *inc;
+    EvInc *inc;                 /* include cache: each file parsed once */
     int ninc, capinc;
     int macro_depth;
     int fn_depth;
@@ -76,6 +78,9 @@ struct EvCore {
 
 /* core.c */
 _Noreturn void ev_abort(Ev *ev);   /* longjmp out after errors already reported */
+/* The include cache: the AST of file id, parsing it on first use (NULL after parse errors,
+ * which prs_parse has reported). */
+Ast *ev_parsed_file(Ev *ev, uint32_t id, int *incomplete);
 void ev_trim_trail(Ev *ev);        /* before a "too deep" error: keep only the outer notes */
 
 /* symtab.c */
@@ -102,9 +107,7 @@ V3 ev_value_to_vector(Ev *ev, Span at, const Value *v);
 double ev_value_to_float(Ev *ev, Span at, const Value *v);
 
 /* expr.c */
-void ev_eval_in_fn(Ev *ev, const Ast *e, Value *out);
 int ev_const_value(Ev *ev, int kw, Value *out);   /* 0 if not a CONST keyword prt knows */
-const char *ev_ident_desc(const Ast *e);          /* "'Foo'" or "this" */
 EvArray *ev_array_new(Ev *ev, int ndims, const int *dims, Span at);
 Value *ev_index_slot(Ev *ev, const Ast *e, Value *tmp);  /* A_INDEX chain -> element slot */
 

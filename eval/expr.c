@@ -55,11 +55,6 @@ int ev_const_value(Ev *ev, int kw, Value *out)
     return 1;
 }
 
-const char *ev_ident_desc(const Ast *e)
-{
-    return e->kind == A_IDENT && e->str ? e->str : "?";
-}
-
 /* ---- promotion and arithmetic ------------------------------------------------------- */
 
 static int is_num(const Value *v)

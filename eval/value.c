@@ -103,7 +103,9 @@ RgColor ev_value_to_color(Ev *ev, Span at, const Value *v)
 {
     RgColor c = {0, 0, 0, 0, 0};
     switch (v->kind) {
-    case V_FLOAT: c.r = c.g = c.b = v->u.f; return c;   /* contract: f = t = 0 */
+    case V_FLOAT:   /* POV-Ray: a float where a colour is expected sets all five */
+        c.r = c.g = c.b = c.f = c.t = v->u.f;
+        return c;
     case V_VECTOR:
     case V_COLOR: {
         double w[5] = {0, 0, 0, 0, 0};

@@ -9,7 +9,9 @@
 typedef struct AstVec { Ast **v; uint32_t n, cap; } AstVec;
 
 /* An open bracket or block directive, for the vector '>' rule and end-of-file messages. */
-typedef struct LexOpen { char kind; int dir; Span at; } LexOpen; /* kind: ( [ { < or # */
+/* kind: ( expression parenthesis, c call arguments, p function parameters, { brace,
+ * f function body, [ bracket, < vector, # block directive (dir = its DirId) */
+typedef struct LexOpen { char kind; int dir; Span at; } LexOpen;
 
 /* Scanner state shared by lexer/scan.l, the grammar and parser/parse.c. */
 typedef struct LexState {
@@ -106,7 +108,10 @@ static void prt_yyerror(Span *at, void *scanner, PrsCtx *p, const char *msg)
 {
     (void)scanner;
     p->errors++;
-    diag_error(p->d, *at, "%s", msg);
+    if (strcmp(msg, "memory exhausted") == 0) /* the only message bison passes here */
+        diag_error(p->d, *at, "the input is nested too deeply");
+    else
+        diag_error(p->d, *at, "%s", msg);
 }
 
 static Ast *mk(PrsCtx *p, AstKind k, Span at)

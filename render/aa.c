@@ -5,9 +5,18 @@
 /* Sample coordinates are continuous image positions: pixel (i, j) covers [i, i+1) x [j, j+1)
  * and its centre is (i + 0.5, j + 0.5). */
 
+/* POV-Ray keeps pixel and sample colours in single precision (its RGBTColour is float) and
+ * averages them in float: doing the same keeps ties like 0.3 * 255 = 76.5 rounding its way. */
+static float f32(double v)
+{
+    return (float)v;
+}
+
 static void sample(RtThread *t, double x, double y, RtSample *out)
 {
     rt_trace_sample(t, x, y, out);
+    out->c = rgb(f32(out->c.r), f32(out->c.g), f32(out->c.b));
+    out->t = f32(out->t);
 }
 
 /* Deterministic jitter offsets in [-0.5, 0.5) from a hash of the sample position (POV-Ray uses
@@ -35,8 +44,27 @@ static double aa_dist(const RtCtx *c, const RtSample *a, const RtSample *b)
 
 static void acc_add(RtSample *a, const RtSample *b)
 {
-    a->c = rgb_add(a->c, b->c);
-    a->t += b->t;
+    a->c = rgb(f32((float)a->c.r + (float)b->c.r), f32((float)a->c.g + (float)b->c.g),
+               f32((float)a->c.b + (float)b->c.b));
+    a->t = f32((float)a->t + (float)b->t);
+}
+
+/* a / k in single precision */
+static void acc_div(RtSample *a, float k)
+{
+    a->c = rgb(f32((float)a->c.r / k), f32((float)a->c.g / k), f32((float)a->c.b / k));
+    a->t = f32((float)a->t / k);
+}
+
+/* (a + b + c + d) / 4 in single precision, summed left to right */
+static void avg4(RtSample *r, const RtSample *a, const RtSample *b, const RtSample *c, const RtSample *d)
+{
+    RtSample s = *a;
+    acc_add(&s, b);
+    acc_add(&s, c);
+    acc_add(&s, d);
+    acc_div(&s, 4.0f);
+    *r = s;
 }
 
 /* ---- method 1 ---------------------------------------------------------------------------------- */
@@ -67,9 +95,7 @@ static void supersample(RtThread *t, int px, int py, RtSample *col)
             acc_add(col, &s);
         }
     }
-    double k = 1.0 / (depth * depth + 1);
-    col->c = rgb_scale(col->c, k);
-    col->t *= k;
+    acc_div(col, (float)(depth * depth + 1));
 }
 
 static void tile_m1(RtThread *t, const RtTile *tl, double *out)
@@ -168,11 +194,9 @@ static void subdivide(Sub *s, double x, double y, double d, int bx, int by, int 
         subdivide(s, x - d2, y + d2, d2, bx, by + half, half, &r01, level - 1);
         subdivide(s, x + d2, y - d2, d2, bx + half, by, half, &r10, level - 1);
         subdivide(s, x + d2, y + d2, d2, bx + half, by + half, half, &r11, level - 1);
-        res->c = rgb_scale(rgb_add(rgb_add(r00.c, r01.c), rgb_add(r10.c, r11.c)), 0.25);
-        res->t = (r00.t + r01.t + r10.t + r11.t) * 0.25;
+        avg4(res, &r00, &r01, &r10, &r11);
     } else {
-        res->c = rgb_scale(rgb_add(rgb_add(c00->c, c02->c), rgb_add(c20->c, c22->c)), 0.25);
-        res->t = (c00->t + c02->t + c20->t + c22->t) * 0.25;
+        avg4(res, c00, c02, c20, c22);
     }
 }
 

@@ -71,7 +71,11 @@ static void set_node(RtBvhNode *n, const Box *b)
 }
 
 /* Builds the subtree over idx[first .. first+count) at node slot ni (DFS order). */
-static void build(Builder *B, int ni, int first, int count)
+/* Depth beyond which splits are forced to the median, so adversarial inputs (e.g. objects
+ * spaced exponentially) cannot make the tree deeper than the traversal stack. */
+#define MEDIAN_DEPTH 48
+
+static void build(Builder *B, int ni, int first, int count, int depth)
 {
     RtBvhNode *node = &B->nodes[ni];
     Box bb, cb;
@@ -140,6 +144,32 @@ static void build(Builder *B, int ni, int first, int count)
     double area = box_area(&bb);
     double split_cost = area > 0 ? 0.5 + best_cost / area : HUGE_VAL;   /* traversal ~ half a test */
     int mid;
+    if (depth >= MEDIAN_DEPTH && best_axis >= 0 && count > MAX_LEAF) {
+        /* median split on the widest centroid axis (quickselect, no global state) */
+        int ax = 0;
+        for (int k = 1; k < 3; k++)
+            if (cb.hi[k] - cb.lo[k] > cb.hi[ax] - cb.lo[ax])
+                ax = k;
+        mid = first + count / 2;
+        int l = first, r = first + count - 1;
+        while (l < r) {
+            double pivot = B->cen[B->idx[(l + r) / 2]][ax];
+            int i = l, j = r;
+            while (i <= j) {
+                while (B->cen[B->idx[i]][ax] < pivot) i++;
+                while (B->cen[B->idx[j]][ax] > pivot) j--;
+                if (i <= j) {
+                    uint32_t t = B->idx[i]; B->idx[i] = B->idx[j]; B->idx[j] = t;
+                    i++;
+                    j--;
+                }
+            }
+            if (mid <= j) r = j;
+            else if (mid >= i) l = i;
+            else break;
+        }
+        goto recurse;
+    }
     if (best_axis < 0) {                 /* all centroids equal: leaf, or halve the list */
         if (count <= MAX_LEAF) {
             node->idx = (uint32_t)first;
@@ -181,8 +211,8 @@ recurse:
     int left = B->nnodes;
     B->nnodes += 2;
     B->nodes[ni].idx = (uint32_t)left;
-    build(B, left, first, mid - first);
-    build(B, left + 1, mid, first + count - mid);
+    build(B, left, first, mid - first, depth + 1);
+    build(B, left + 1, mid, first + count - mid, depth + 1);
 }
 
 int rt_bvh_build(RtBvh *b, const V3 *lo, const V3 *hi, int n)
@@ -208,7 +238,7 @@ int rt_bvh_build(RtBvh *b, const V3 *lo, const V3 *hi, int n)
     }
     memset(&B.nodes[1], 0, sizeof B.nodes[1]);   /* slot 1 unused: pairs start at even slots */
     B.nnodes = 2;
-    build(&B, 0, 0, n);
+    build(&B, 0, 0, n, 0);
     free(B.cen);
     b->nodes = B.nodes;
     b->nnodes = B.nnodes;

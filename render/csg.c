@@ -296,7 +296,7 @@ bool rt_obj_inside(const RtGeomCtx *g, const RgObject *o, bool inv, V3 p)
         return ops->inside(o, p) != inv;
     bool if0, ir;
     int mode = csg_mode(o, inv, &if0, &ir);
-    if (mode != M_ISECT) {
+    if (mode != M_ISECT && !if0 && !ir) {     /* an inverted child's inside is unbounded */
         const KidIndex *k = find_index(g, o);
         if (k)
             return any_inside_indexed(g, k, if0, ir, p, -1, 0);
@@ -335,7 +335,8 @@ static void csg_collect(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, 
 {
     bool if0, ir;
     int mode = csg_mode(o, inv, &if0, &ir);
-    const KidIndex *ki = mode != M_ISECT ? find_index(g, o) : NULL;
+    /* the index answers "inside any child" only for children that are not inverted */
+    const KidIndex *ki = mode != M_ISECT && !if0 && !ir ? find_index(g, o) : NULL;
     IntList cand;
     int_init(&cand);
     if (ki)

@@ -94,6 +94,10 @@ static void write_tile(Job *j, const RtTile *tl, const double *lin)
 {
     const RtCtx *c = j->c;
     int w = tl->x1 - tl->x0;
+    /* neighbouring pixels often hold the very same values (background, flat areas): remember
+     * the last encoding of each channel instead of calling pow again */
+    double last_in[3] = {-1.0, -1.0, -1.0};
+    float last_out[3] = {0, 0, 0};
     for (int y = tl->y0; y < tl->y1; y++)
         for (int x = tl->x0; x < tl->x1; x++) {
             const double *s = lin + 4 * ((y - tl->y0) * w + (x - tl->x0));
@@ -108,9 +112,14 @@ static void write_tile(Job *j, const RtTile *tl, const double *lin)
                     b /= a;
                 }
             }
-            d[0] = (float)rt_encode(&j->enc, r);
-            d[1] = (float)rt_encode(&j->enc, g);
-            d[2] = (float)rt_encode(&j->enc, b);
+            double v[3] = {r, g, b};
+            for (int k = 0; k < 3; k++) {
+                if (v[k] != last_in[k]) {
+                    last_in[k] = v[k];
+                    last_out[k] = (float)rt_encode(&j->enc, v[k]);
+                }
+                d[k] = last_out[k];
+            }
             d[3] = (float)a;
         }
 }

@@ -75,6 +75,7 @@ typedef struct RgInterior {
 typedef enum RgKind {
     RG_SPHERE, RG_BOX, RG_PLANE, RG_CYLINDER, RG_CONE, RG_DISC, RG_QUADRIC, RG_TORUS,
     RG_UNION, RG_MERGE, RG_INTERSECTION, RG_DIFFERENCE,
+    RG_MESH, RG_TRIANGLE, RG_SMOOTH_TRIANGLE, RG_POLYGON,   /* meshes issue: render/mesh.h */
     RG__KIND_COUNT
 } RgKind;
 
@@ -115,6 +116,9 @@ struct RgObject {
          * A x2 + B y2 + C z2 + D xy + E xz + F yz + G x + H y + I z + J = 0 */
         struct { double a, b, c, d, e, f, g, h, i, j; } quadric;
         struct { double major, minor; } torus;               /* in the y = 0 plane */
+        struct { const struct RtMesh *m; } mesh;             /* shared by copies (mesh.h) */
+        struct { const struct RtTri *t; } tri;               /* triangle, smooth_triangle */
+        struct { const struct RtPoly *p; } poly;
     } u;
 };
 

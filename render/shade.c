@@ -92,6 +92,24 @@ static RtRGB irid(const RtCtx *c, const RgFinish *f, V3 ldir, V3 eye, V3 n, V3 p
                col.b * (1.0 + f->irid_amount * cos(in / c->irid_wl.b)));
 }
 
+/* x^e for the highlight exponents: small whole exponents (the usual phong_size 40 and the like)
+ * by repeated squaring, anything else by pow. */
+static double pow_fast(double x, double e)
+{
+    if (e >= 1.0 && e <= 256.0 && e == (double)(int)e) {
+        unsigned n = (unsigned)e;
+        double r = 1.0, b = x;
+        while (n) {
+            if (n & 1u)
+                r *= b;
+            b *= b;
+            n >>= 1;
+        }
+        return r;
+    }
+    return pow(x, e);
+}
+
 /* ---- lights on one layer --------------------------------------------------------------------- */
 
 typedef struct LightSlot {
@@ -127,7 +145,7 @@ static void phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig,
         return;
     if (!(f->phong_size < 60 || ca > 0.0008))
         return;
-    double in = fd->phong * pow(ca, f->phong_size);
+    double in = fd->phong * pow_fast(ca, f->phong_size);
     RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(n, ldir));
     *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
 }
@@ -142,7 +160,7 @@ static void specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB 
     double ca = v3_dot(h, n) / hl;
     if (!(ca > 0.0))
         return;
-    double in = fd->spec * pow(ca, fd->rough_exp);
+    double in = fd->spec * pow_fast(ca, fd->rough_exp);
     RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(h, ldir) / hl);
     *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
 }

@@ -11,6 +11,7 @@
  *   %%FAIL           exact diagnostics; the run must fail
  *   ...
  *   %%END
+ * `%%DECLARE Name=value` lines in the SDL part become EvOptions.declares (Declare=Name=value).
  * The fragment is registered as "t.pov"; include files come from tests/eval/inc and the
  * standard POV-Ray include directory. */
 #define _POSIX_C_SOURCE 200809L
@@ -55,6 +56,9 @@ static void show(const char *label, const char *text)
     }
 }
 
+static char *declares[16];
+static int ndeclares;
+
 static void run_case(const char *file, int line, const char *name, const Buf *sdl,
                      const Buf *out, const Buf *diag, int fail, int has_out)
 {
@@ -76,6 +80,8 @@ static void run_case(const char *file, int line, const char *name, const Buf *sd
         opt.debug_out = of;
         opt.image_width = 320;
         opt.image_height = 240;
+        opt.declares = (const char *const *)declares;
+        opt.ndeclares = ndeclares;
         Ev *ev = ev_new(s, d, &opt);
         rc = ev_run_ast(ev, ast);
         if (rc == 0) ev_scene(ev);
@@ -136,7 +142,7 @@ static void run_file(const char *dir, const char *fname)
     while ((n = getline(&line, &cap, f)) >= 0) {
         lineno++;
         if (bless && (!in || cur == &sdl) && strncmp(line, "%%OUT", 5) && strncmp(line, "%%DIAG", 6)
-            && strncmp(line, "%%FAIL", 6) && strncmp(line, "%%END", 5))
+            && strncmp(line, "%%FAIL", 6) && strncmp(line, "%%END", 5) && strncmp(line, "%%DECLARE ", 10))
             buf_add(&blessed, line, (size_t)n);
         if (!in) {
             if (!strncmp(line, "%%", 2) && line[2] != '%') {
@@ -153,6 +159,16 @@ static void run_file(const char *dir, const char *fname)
                 snprintf(name, sizeof name, "%s", p);
                 name[strcspn(name, "\n")] = 0;
                 cur = &sdl;
+                while (ndeclares > 0) free(declares[--ndeclares]);
+            }
+            continue;
+        }
+        if (!strncmp(line, "%%DECLARE ", 10) && cur == &sdl) {
+            if (bless) buf_add(&blessed, line, (size_t)n);
+            if (ndeclares < 16) {
+                declares[ndeclares] = strdup(line + 10);
+                declares[ndeclares][strcspn(declares[ndeclares], "\n")] = 0;
+                ndeclares++;
             }
             continue;
         }

@@ -370,6 +370,45 @@ static void test_diag(T *t)
     arena_free(a);
 }
 
+/* inputs the .test format cannot hold */
+static void test_generated(T *t)
+{
+    size_t n = 30000;
+    char *deep = malloc(2 * n + 32);
+    strcpy(deep, "#declare A = ");
+    size_t k = strlen(deep);
+    for (size_t i = 0; i < n; i++) deep[k++] = '(';
+    deep[k++] = '1';
+    for (size_t i = 0; i < n; i++) deep[k++] = ')';
+    deep[k] = '\0';
+    char *got = NULL;
+    int pass = run_case(deep, k, MODE_FAIL, "", &got);
+    (void)pass;
+    ok(t, strstr(got, "error: the input is nested too deeply") != NULL,
+       "nesting deeper than the parser stack is an error, not a crash");
+    free(got);
+    free(deep);
+    /* a long flat list is fine (left recursion) */
+    size_t m = 200000;
+    char *flat = malloc(m * 16 + 64);
+    k = (size_t)sprintf(flat, "face_indices { %zu", m);
+    for (size_t i = 0; i < m; i++) k += (size_t)sprintf(flat + k, ", <%zu,1,2>", i % 1000);
+    k += (size_t)sprintf(flat + k, " }");
+    SrcSet *s = src_new();
+    uint32_t id = src_add_text(s, "flat.pov", flat, k);
+    Diag *d = diag_new(s, stderr);
+    Arena *a = arena_new();
+    Ast *root = NULL;
+    PrsStatus st = prs_parse(a, s, d, id, &root);
+    ok(t, st == PRS_OK && root && root->nkids == 1 && root->kids[0]->nkids == m + 1 &&
+          root->kids[0]->kids[m]->kind == A_VEC && root->kids[0]->kids[m]->kids[0]->num == (double)((m - 1) % 1000),
+       "a 200000-entry face_indices block");
+    arena_free(a);
+    diag_free(d);
+    src_free(s);
+    free(flat);
+}
+
 static int dump_file(const char *path, int tokens)
 {
     SrcSet *s = src_new();
@@ -431,6 +470,7 @@ int main(int argc, char **argv)
         free(files);
         test_keywords(&t);
         test_diag(&t);
+        test_generated(&t);
         test_corpus(&t, "/usr/share/povray-3.7/include", ".inc", 0);
         test_corpus(&t, "/usr/share/doc/povray/examples", ".pov", 1);
         test_corpus(&t, "/usr/share/doc/povray/examples", ".inc", 1);

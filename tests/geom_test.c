@@ -927,6 +927,81 @@ static void test_bounds(void **st)
     assert_v3_near(hi, v3(1, 2, 1), 1e-12);
 }
 
+/* Degenerate objects: no crash, no NaN, no bogus hits. */
+static void test_degenerate(void **st)
+{
+    (void)st;
+    RgObject *list[8];
+    list[0] = mk_sphere(v3(0, 0, 0), 0);
+    list[1] = mk_box(v3(1, 1, 1), v3(1, 1, 1));
+    list[2] = mk_cone(RG_CONE, v3(0, 0, 0), 1, v3(0, 0, 0), 0.5, 0);   /* zero axis */
+    list[3] = mk_cone(RG_CONE, v3(0, 0, 0), 0, v3(0, 1, 0), 0, 0);     /* zero radii */
+    list[4] = new_obj(RG_TORUS);                                       /* zero radii */
+    list[5] = new_obj(RG_DISC);                                        /* zero normal */
+    list[6] = new_obj(RG_QUADRIC);                                     /* all zero */
+    list[7] = new_obj(RG_PLANE);                                       /* zero normal */
+    RgScene sc;
+    memset(&sc, 0, sizeof sc);
+    sc.objects = list;
+    sc.nobjects = 8;
+    RtAccel *a = rt_accel_build(&sc);
+    assert_non_null(a);
+    for (int k = 0; k < 2000; k++) {
+        RtRay r = {v3(rnd_in(-3, 3), rnd_in(-3, 3), rnd_in(-3, 3)), rnd_unit()};
+        if (k % 7 == 0)
+            r.d = v3(0, 0, 1);
+        RtHit h;
+        if (rt_intersect(a, &r, 1e-4, HUGE_VAL, 0, &h)) {
+            assert_false(isnan(h.t) || isnan(h.n.x) || isnan(h.n.y) || isnan(h.n.z));
+            assert_true(h.t > 1e-4);
+        }
+        for (int i = 0; i < 8; i++)
+            (void)rt_inside(list[i], r.o);
+    }
+    RtAccelStats stats;
+    rt_accel_stats(a, &stats);
+    rt_accel_free(a);
+    /* an empty scene */
+    sc.nobjects = 0;
+    a = rt_accel_build(&sc);
+    assert_non_null(a);
+    RtRay r = {v3(0, 0, 0), v3(0, 0, 1)};
+    RtHit h;
+    assert_false(rt_intersect(a, &r, 1e-4, HUGE_VAL, 0, &h));
+    rt_accel_free(a);
+}
+
+/* Exponentially spaced spheres: a degenerate SAH input must not overflow the traversal. */
+static void test_bvh_adversarial(void **st)
+{
+    (void)st;
+    enum { N = 2000 };
+    RgObject *sp = calloc(N, sizeof *sp);
+    RgObject **list = calloc(N, sizeof *list);
+    for (int i = 0; i < N; i++) {
+        double x = pow(1.01, i);
+        sp[i].kind = RG_SPHERE;
+        sp[i].u.sphere.center = v3(x, 0, 0);
+        sp[i].u.sphere.radius = 0.004 * x;
+        list[i] = &sp[i];
+    }
+    RgScene sc;
+    memset(&sc, 0, sizeof sc);
+    sc.objects = list;
+    sc.nobjects = N;
+    RtAccel *a = rt_accel_build(&sc);
+    for (int k = 0; k < N; k += 7) {
+        double x = pow(1.01, k);
+        RtRay r = {v3(x, 0.01 * x, 0), v3(0, -1, 0)};   /* t stays below TOL_MAX_DIST */
+        RtHit h;
+        assert_true(rt_intersect(a, &r, 1e-9, HUGE_VAL, 0, &h));
+        assert_true(h.obj == &sp[k]);
+    }
+    rt_accel_free(a);
+    free(sp);
+    free(list);
+}
+
 /* Big CSG nodes get a BVH over their children: results must equal the linear ones. */
 static void test_indexed_csg(void **st)
 {
@@ -966,14 +1041,22 @@ static void test_indexed_csg(void **st)
     iu = un;
     iu.flags = RG_INVERSE;
     iu.nkids = 20;
-    RgObject *top[5] = {&df, &mg, &cu, &iu, &un};
+    RgObject ii = un;                 /* inverted intersection: a merge of inverted children */
+    ii.kind = RG_INTERSECTION;
+    ii.flags = RG_INVERSE;
+    ii.nkids = 12;
+    RgObject id = un;                 /* inverted difference */
+    id.kind = RG_DIFFERENCE;
+    id.flags = RG_INVERSE;
+    id.nkids = 12;
+    RgObject *top[7] = {&df, &mg, &cu, &iu, &un, &ii, &id};
     RgScene sc;
     memset(&sc, 0, sizeof sc);
     sc.objects = top;
-    sc.nobjects = 5;
+    sc.nobjects = 7;
     RtGeomCtx *g = rt_geom_ctx_build(&sc);
     assert_non_null(g);
-    for (int t = 0; t < 5; t++) {
+    for (int t = 0; t < 7; t++) {
         const RgObject *o = top[t];
         int hits = 0;
         for (int k = 0; k < 3000; k++) {
@@ -1021,9 +1104,11 @@ int main(void)
         cmocka_unit_test_setup(test_intersection_plane_bounds, setup),
         cmocka_unit_test_setup(test_grazing, setup),
         cmocka_unit_test_setup(test_bounds, setup),
+        cmocka_unit_test_setup(test_degenerate, setup),
         cmocka_unit_test_setup(test_max_dist_and_flags, setup),
         cmocka_unit_test_setup(test_big_union, setup),
         cmocka_unit_test_setup(test_bvh_vs_brute, setup),
+        cmocka_unit_test_setup(test_bvh_adversarial, setup),
         cmocka_unit_test_setup(test_indexed_csg, setup),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

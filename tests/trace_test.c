@@ -509,6 +509,47 @@ static void test_povray_bytes(void **state)
     assert_int_equal(failed, 0);
 }
 
+/* Anti-aliasing at 100x70 (partial tiles), -J: sums and hashes of povray's PNGs.
+ * s19 (#version 3.6, no gamma) +A0.1 +AM1 +R3 and +AM2 +R3; s1 with assumed_gamma 2.2
+ * +A0.03 +AM1 +R3 (the comparison gamma follows assumed_gamma). */
+static void test_povray_aa(void **state)
+{
+    (void)state;
+    static const struct { const char *name; int method; double thr; double gamma; long sum; uint32_t hash; } cases[] = {
+        {"s19", 1, 0.1, 0, 1384400, 0x28104a60u},
+        {"s19", 2, 0.1, 0, 1385338, 0xb44d580cu},
+        {"s1", 1, 0.03, 2.2, 1396943, 0xffb871e3u},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        Built b;
+        build(&b, cases[k].name);
+        b.o.width = 100;
+        b.o.height = 70;
+        b.o.antialias = 1;
+        b.o.jitter = 0;
+        b.o.aa_method = cases[k].method;
+        b.o.aa_threshold = cases[k].thr;
+        b.o.aa_depth = 3;
+        if (cases[k].gamma > 0)
+            b.s.globals.assumed_gamma = cases[k].gamma;
+        RtStats st;
+        float *px = render(&b, &st);
+        long sum = 0;
+        uint32_t h = 0;
+        for (int i = 0; i < 100 * 70; i++)
+            for (int c = 0; c < 3; c++) {
+                int v = q8(px[4 * i + c]);
+                sum += v;
+                h = h * 31u + (uint32_t)v;
+            }
+        assert_true(st.aa_samples > 0);
+        assert_int_equal(sum, cases[k].sum);
+        assert_int_equal(h, cases[k].hash);
+        free(px);
+        pool_free();
+    }
+}
+
 /* Single pixels of povray's renders (x, y, r, g, b): readable spot checks. */
 static void test_povray_pixels(void **state)
 {
@@ -725,6 +766,7 @@ int main(void)
         cmocka_unit_test(test_encode),
         cmocka_unit_test(test_povray_bytes),
         cmocka_unit_test(test_povray_pixels),
+        cmocka_unit_test(test_povray_aa),
         cmocka_unit_test(test_threads_identical),
         cmocka_unit_test(test_left_out),
         cmocka_unit_test(test_alpha),

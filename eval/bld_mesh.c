@@ -1,0 +1,677 @@
+/* bld_mesh.c — triangle, smooth_triangle, polygon, mesh { } and mesh2 { } blocks into
+ * render-graph objects (render/mesh.h): fast list reading straight from the AST, validation
+ * with located errors, per-face texture groups, and the once-per-declaration mesh BVH. */
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include "eval/bld.h"
+#include "render/mesh.h"
+
+/* ---- reading list blocks (vertex_vectors { n, <..>, ... } etc.) ----------------------------- */
+
+/* A reader walks a block's items: straight over the AST kids when they are all literal numbers
+ * and literal vectors (the usual exported mesh: no evaluator work at all), else via a cursor. */
+typedef struct Rd {
+    Ev *ev;
+    const Ast *blk;
+    int fast;
+    uint32_t i;
+    EvCursor c;
+    Span last;
+} Rd;
+
+static int literal_vec(const Ast *a)
+{
+    if (a->kind != A_VEC) return 0;
+    for (uint32_t k = 0; k < a->nkids; k++)
+        if (a->kids[k]->kind != A_NUM) return 0;
+    return 1;
+}
+
+static void rd_init(Ev *ev, Rd *r, const Ast *blk)
+{
+    r->ev = ev;
+    r->blk = blk;
+    r->i = 0;
+    r->last = blk->span;
+    r->fast = 1;
+    for (uint32_t k = 0; k < blk->nkids && r->fast; k++) {
+        const Ast *a = blk->kids[k];
+        if (a->kind != A_NUM && !literal_vec(a)) r->fast = 0;
+    }
+    if (!r->fast) ev_cursor_init(ev, &r->c, blk);
+}
+
+/* The next item (not consumed), or NULL at the end of the block. */
+static const Ast *rd_peek(Rd *r)
+{
+    if (r->fast) return r->i < r->blk->nkids ? r->blk->kids[r->i] : NULL;
+    return ev_peek(r->ev, &r->c);
+}
+
+static const char *blk_name(const Rd *r) { return kw_name(r->blk->op); }
+
+static _Noreturn void rd_short(Rd *r, const char *what, uint32_t want, uint32_t got)
+{
+    ev_error(r->ev, r->blk->span, "%s: %u %s announced but only %u given", blk_name(r), want, what, got);
+}
+
+static double rd_float(Rd *r)
+{
+    if (r->fast) {
+        const Ast *a = r->blk->kids[r->i++];
+        r->last = a->span;
+        if (a->kind != A_NUM) ev_error(r->ev, a->span, "%s: expected a float, not a vector", blk_name(r));
+        return a->num;
+    }
+    double f = ev_next_float(r->ev, &r->c);
+    r->last = r->c.last;
+    return f;
+}
+
+static V3 rd_vec(Rd *r)
+{
+    if (r->fast) {
+        const Ast *a = r->blk->kids[r->i++];
+        r->last = a->span;
+        if (a->kind == A_NUM) return v3(a->num, a->num, a->num);
+        double x = a->kids[0]->num, y = a->kids[1]->num, z = a->nkids > 2 ? a->kids[2]->num : 0.0;
+        return v3(x, y, z);
+    }
+    V3 v = ev_next_vector(r->ev, &r->c);
+    r->last = r->c.last;
+    return v;
+}
+
+/* Whether the next item is a float (an index after a face, as opposed to the next vector). */
+static int rd_next_is_float(Rd *r)
+{
+    const Ast *a = rd_peek(r);
+    if (!a) return 0;
+    if (r->fast) return a->kind == A_NUM;
+    return ev_is_expr(a) && a->kind != A_VEC;
+}
+
+/* The leading count n of a list block. */
+static uint32_t rd_count(Rd *r)
+{
+    if (!rd_peek(r)) ev_error(r->ev, r->blk->span, "%s needs a count first", blk_name(r));
+    double n = rd_float(r);
+    if (!(n >= 0) || n > 1e9 || n != floor(n))
+        ev_error(r->ev, r->last, "%s: invalid count %g", blk_name(r), n);
+    return (uint32_t)n;
+}
+
+static void rd_end(Rd *r, uint32_t n, const char *what)
+{
+    const Ast *a = rd_peek(r);
+    if (a) ev_error(r->ev, a->span, "%s: more %s than the %u announced", blk_name(r), what, n);
+}
+
+static void check_finite(Ev *ev, Span at, V3 v, const char *what)
+{
+    if (!(isfinite(v.x) && isfinite(v.y) && isfinite(v.z)))
+        ev_error(ev, at, "%s has a non-finite coordinate (NaN or infinity)", what);
+}
+
+/* ---- the shared mesh object ------------------------------------------------------------------ */
+
+static void *arena_cb(void *ctx, size_t n) { return bld_alloc((Ev *)ctx, n); }
+
+static RgObject *new_object(Ev *ev, RgKind kind, Span span)
+{
+    BldObj *b = bld_alloc(ev, sizeof *b);
+    b->o.kind = kind;
+    b->o.span = span;
+    return &b->o;
+}
+
+/* Everything collected from a mesh or mesh2 block. Faces are valid and non-degenerate. */
+typedef struct MeshIn {
+    float (*v)[3];
+    uint32_t nv;
+    float (*vn)[3];
+    uint32_t nn;
+    uint32_t (*f)[3];
+    uint32_t (*fn)[3];       /* NULL: all flat */
+    int32_t *ftex;           /* per face texture index (-1: the mesh's own), or NULL */
+    uint32_t nf;
+    RgTexture **texs;
+    int ntex;
+    V3 inside;
+    int has_inside;
+} MeshIn;
+
+static RtMesh *mesh_part(Ev *ev, const MeshIn *in, uint32_t (*f)[3], uint32_t (*fn)[3], uint32_t nf)
+{
+    RtMesh *m = bld_alloc(ev, sizeof *m);
+    m->v = (const float (*)[3])in->v;
+    m->nv = in->nv;
+    m->vn = (const float (*)[3])in->vn;
+    m->nn = in->nn;
+    m->f = f;
+    m->fn = fn;
+    m->nf = nf;
+    m->inside_vec = in->inside;
+    m->has_inside = in->has_inside;
+    if (rt_mesh_build(m, arena_cb, ev) != 0) ev_error(ev, (Span){SRC_NONE, 0, 0}, "out of memory building a mesh");
+    return m;
+}
+
+/* One RG_MESH, or (per-face textures) a union of RG_MESH parts, one per texture, sharing the
+ * vertex arrays; inside tests of each part count crossings of the whole mesh. */
+static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
+{
+    int single = 1;
+    if (in->ftex)
+        for (uint32_t i = 1; i < in->nf && single; i++)
+            if (in->ftex[i] != in->ftex[0]) single = 0;
+    if (single) {
+        RgObject *o = new_object(ev, RG_MESH, span);
+        o->u.mesh.m = mesh_part(ev, in, in->f, in->fn, in->nf);
+        if (in->ftex && in->ftex[0] >= 0) o->tex = in->texs[in->ftex[0]];
+        return o;
+    }
+    const RtMesh *whole = NULL;
+    if (in->has_inside) {
+        uint32_t (*wf)[3] = bld_alloc(ev, (size_t)in->nf * sizeof *wf);
+        memcpy(wf, in->f, (size_t)in->nf * sizeof *wf);
+        whole = mesh_part(ev, in, wf, NULL, in->nf);
+    }
+    int ng = in->ntex + 1;                      /* group 0: faces without their own texture */
+    uint32_t *cnt = calloc((size_t)ng, sizeof *cnt);
+    if (!cnt) ev_error(ev, span, "out of memory building a mesh");
+    for (uint32_t i = 0; i < in->nf; i++) cnt[in->ftex[i] + 1]++;
+    RgObject *u = new_object(ev, RG_UNION, span);
+    int nk = 0;
+    for (int g = 0; g < ng; g++) nk += cnt[g] > 0;
+    u->kids = bld_alloc(ev, (size_t)(nk < 4 ? 4 : nk) * 2 * sizeof *u->kids);
+    for (int g = 0; g < ng; g++) {
+        if (!cnt[g]) continue;
+        uint32_t (*f)[3] = bld_alloc(ev, (size_t)cnt[g] * sizeof *f);
+        uint32_t (*fn)[3] = in->fn ? bld_alloc(ev, (size_t)cnt[g] * sizeof *fn) : NULL;
+        uint32_t k = 0;
+        for (uint32_t i = 0; i < in->nf; i++) {
+            if (in->ftex[i] + 1 != g) continue;
+            memcpy(f[k], in->f[i], sizeof f[k]);
+            if (fn) memcpy(fn[k], in->fn[i], sizeof fn[k]);
+            k++;
+        }
+        RtMesh *m = mesh_part(ev, in, f, fn, cnt[g]);
+        m->whole = whole;
+        RgObject *o = new_object(ev, RG_MESH, span);
+        o->u.mesh.m = m;
+        if (g > 0) o->tex = in->texs[g - 1];
+        u->kids[u->nkids++] = o;
+    }
+    free(cnt);
+    return u;
+}
+
+static void store_f(float *d, V3 v) { d[0] = (float)v.x; d[1] = (float)v.y; d[2] = (float)v.z; }
+
+/* A smooth face is kept smooth only when its vertex normals all lie on one side of the
+ * geometric normal (POV-Ray's test); otherwise it is shaded flat. */
+static int smooth_ok(const float *a, const float *b, const float *c, const float *na,
+                     const float *nb, const float *nc)
+{
+    V3 pa = v3(a[0], a[1], a[2]), pb = v3(b[0], b[1], b[2]), pc = v3(c[0], c[1], c[2]);
+    V3 ng = v3_cross(v3_sub(pa, pb), v3_sub(pc, pb));
+    double x = ng.x * na[0] + ng.y * na[1] + ng.z * na[2];
+    double y = ng.x * nb[0] + ng.y * nb[1] + ng.z * nb[2];
+    double z = ng.x * nc[0] + ng.y * nc[1] + ng.z * nc[2];
+    return (x < 0 && y < 0 && z < 0) || (x > 0 && y > 0 && z > 0);
+}
+
+/* ---- growable buffers (mesh { }: the face count is not known in advance) --------------------- */
+
+typedef struct Buf { char *p; size_t n, cap, elem; } Buf;
+
+static void *buf_push(Ev *ev, Buf *b, Span at)
+{
+    if (b->n == b->cap) {
+        size_t nc = b->cap ? b->cap * 2 : 256;
+        char *np = realloc(b->p, nc * b->elem);
+        if (!np) ev_error(ev, at, "out of memory reading a mesh");
+        b->p = np;
+        b->cap = nc;
+    }
+    return b->p + b->elem * b->n++;
+}
+
+/* Copies a buffer into the arena (and frees it). */
+static void *buf_to_arena(Ev *ev, Buf *b)
+{
+    void *r = bld_alloc(ev, b->n * b->elem);
+    if (b->n) memcpy(r, b->p, b->n * b->elem);
+    free(b->p);
+    b->p = NULL;
+    return r;
+}
+
+/* Per-mesh scratch buffers are malloc'd: on an error (longjmp) they leak. Errors end the
+ * run, so that is accepted; the arena owns everything that survives. */
+
+static V3 next_unit_vector(Ev *ev, EvCursor *c, const char *what)
+{
+    V3 v = ev_next_vector(ev, c);
+    check_finite(ev, c->last, v, what);
+    double l = v3_len(v);
+    return l > 0 ? v3_scale(v, 1.0 / l) : v;
+}
+
+/* ---- mesh { triangle {..} smooth_triangle {..} ... [inside_vector V] } ------------------------ */
+
+static int tex_slot(Ev *ev, RgTexture ***texs, int *ntex, RgTexture *t)
+{
+    for (int i = *ntex - 1; i >= 0; i--)
+        if ((*texs)[i] == t) return i;
+    if ((*ntex & (*ntex - 1)) == 0) {
+        RgTexture **nt = bld_alloc(ev, sizeof *nt * (size_t)(*ntex ? *ntex * 2 : 4));
+        if (*ntex) memcpy(nt, *texs, sizeof *nt * (size_t)*ntex);
+        *texs = nt;
+    }
+    (*texs)[*ntex] = t;
+    return (*ntex)++;
+}
+
+static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
+{
+    Buf vb = {NULL, 0, 0, sizeof(float[3])}, nb = {NULL, 0, 0, sizeof(float[3])};
+    Buf fb = {NULL, 0, 0, sizeof(uint32_t[3])}, fnb = {NULL, 0, 0, sizeof(uint32_t[3])};
+    Buf tb = {NULL, 0, 0, sizeof(int32_t)};
+    MeshIn in;
+    memset(&in, 0, sizeof in);
+    int any_smooth = 0, any_tex = 0;
+    uint32_t ndegen = 0;
+    const Ast *it;
+    while ((it = ev_peek(ev, c))) {
+        if (it->kind == A_KW && it->op == K_inside_vector) {
+            ev_next(ev, c);
+            in.inside = next_unit_vector(ev, c, "inside_vector");
+            in.has_inside = v3_len(in.inside) > 0;
+            continue;
+        }
+        if (it->kind != A_BLOCK || (it->op != K_triangle && it->op != K_smooth_triangle)) break;
+        ev_next(ev, c);
+        int smooth = it->op == K_smooth_triangle;
+        EvCursor tc;
+        ev_cursor_init(ev, &tc, it);
+        V3 p[3], n[3];
+        for (int k = 0; k < 3; k++) {
+            p[k] = ev_next_vector(ev, &tc);
+            check_finite(ev, tc.last, p[k], "mesh triangle vertex");
+            if (smooth) n[k] = next_unit_vector(ev, &tc, "mesh triangle normal");
+        }
+        int32_t tex = -1;
+        const Ast *ti;
+        while ((ti = ev_next(ev, &tc))) {
+            if (ti->kind == A_BLOCK && ti->op == K_texture) {
+                RgTexture *t = bld_texture(ev, ti);
+                tex = tex_slot(ev, &in.texs, &in.ntex, t);
+                any_tex = 1;
+            } else if (ti->kind == A_KW && ti->op == K_uv_vectors) {
+                for (int k = 0; k < 3; k++) (void)ev_next_vector(ev, &tc);   /* uv: no uv_mapping yet */
+            } else {
+                bld_unexpected(ev, ti, kw_name(it->op));
+            }
+        }
+        float fp[3][3];
+        for (int k = 0; k < 3; k++) store_f(fp[k], p[k]);
+        if (rt_mesh_face_degenerate(fp[0], fp[1], fp[2])) { ndegen++; continue; }
+        uint32_t base = (uint32_t)vb.n;
+        uint32_t *f = buf_push(ev, &fb, it->span);
+        uint32_t *fn = buf_push(ev, &fnb, it->span);
+        for (int k = 0; k < 3; k++) {
+            memcpy(buf_push(ev, &vb, it->span), fp[k], sizeof fp[k]);
+            f[k] = base + (uint32_t)k;
+            fn[k] = RT_MESH_FLAT;
+        }
+        if (smooth) {
+            float fnv[3][3];
+            for (int k = 0; k < 3; k++) store_f(fnv[k], n[k]);
+            if (smooth_ok(fp[0], fp[1], fp[2], fnv[0], fnv[1], fnv[2])) {
+                uint32_t nbase = (uint32_t)nb.n;
+                for (int k = 0; k < 3; k++) {
+                    memcpy(buf_push(ev, &nb, it->span), fnv[k], sizeof fnv[k]);
+                    fn[k] = nbase + (uint32_t)k;
+                }
+                any_smooth = 1;
+            }
+        }
+        *(int32_t *)buf_push(ev, &tb, it->span) = tex;
+    }
+    if (fb.n == 0) ev_error(ev, block->span, "No triangles in triangle mesh.");
+    if (ndegen)
+        ev_warning(ev, block->span, "mesh: %u degenerate triangle(s) dropped", ndegen);
+    in.nv = (uint32_t)vb.n;
+    in.v = buf_to_arena(ev, &vb);
+    in.nn = (uint32_t)nb.n;
+    in.vn = nb.n ? buf_to_arena(ev, &nb) : NULL;
+    free(nb.p);
+    in.nf = (uint32_t)fb.n;
+    in.f = buf_to_arena(ev, &fb);
+    if (any_smooth) in.fn = buf_to_arena(ev, &fnb);
+    free(fnb.p);
+    if (any_tex) in.ftex = buf_to_arena(ev, &tb);
+    free(tb.p);
+    return mesh_object(ev, block->span, &in);
+}
+
+/* ---- mesh2 { vertex_vectors normal_vectors uv_vectors texture_list face_indices
+ *              normal_indices uv_indices inside_vector } -------------------------------------- */
+
+static float (*read_vectors(Ev *ev, const Ast *blk, uint32_t *n, int unit))[3]
+{
+    Rd r;
+    rd_init(ev, &r, blk);
+    uint32_t cnt = rd_count(&r);
+    float (*v)[3] = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *v);
+    for (uint32_t i = 0; i < cnt; i++) {
+        if (!rd_peek(&r)) rd_short(&r, "vectors", cnt, i);
+        V3 p = rd_vec(&r);
+        check_finite(ev, r.last, p, unit ? "mesh2 normal" : "mesh2 vertex");
+        if (unit) {
+            double l = v3_len(p);
+            if (l > 0) p = v3_scale(p, 1.0 / l);
+        }
+        store_f(v[i], p);
+    }
+    rd_end(&r, cnt, "vectors");
+    *n = cnt;
+    return v;
+}
+
+/* face_indices / normal_indices: n triples (face_indices may carry 1 or 3 texture indices). */
+static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t limit, int with_tex,
+                               int ntex, int32_t **ftex, int *per_vertex, int *any_tex))[3]
+{
+    Rd r;
+    rd_init(ev, &r, blk);
+    uint32_t cnt = rd_count(&r);
+    uint32_t (*f)[3] = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *f);
+    int32_t *tex = NULL;
+    if (with_tex) tex = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *tex);
+    int is_face = blk->op == K_face_indices;
+    for (uint32_t i = 0; i < cnt; i++) {
+        if (!rd_peek(&r)) rd_short(&r, "index triples", cnt, i);
+        V3 p = rd_vec(&r);
+        double c3[3] = {p.x, p.y, p.z};
+        for (int k = 0; k < 3; k++) {
+            double x = c3[k];
+            if (!(x >= 0 && x < (double)limit) || x != floor(x)) {
+                if (is_face)
+                    ev_error(ev, r.last, "Mesh face index out of range: %g (vertex_vectors has %u)", x, limit);
+                ev_error(ev, r.last, "Mesh normal index out of range: %g (normal_vectors has %u)", x, limit);
+            }
+            f[i][k] = (uint32_t)x;
+        }
+        if (with_tex) {
+            tex[i] = -1;
+            if (rd_next_is_float(&r)) {
+                double t[3];
+                int nt = 0;
+                while (nt < 3 && rd_next_is_float(&r)) t[nt++] = rd_float(&r);
+                if (nt == 2) ev_error(ev, r.last, "mesh2: a face takes one or three texture indices, not two");
+                for (int k = 0; k < nt; k++)
+                    if (!(t[k] >= 0 && t[k] < ntex) || t[k] != floor(t[k]))
+                        ev_error(ev, r.last, "Texture index out of range in mesh2: %g (texture_list has %d)", t[k], ntex);
+                tex[i] = (int32_t)t[0];
+                *any_tex = 1;
+                if (nt == 3 && (t[1] != t[0] || t[2] != t[0])) *per_vertex = 1;
+            }
+        }
+    }
+    rd_end(&r, cnt, "index triples");
+    *n = cnt;
+    if (ftex) *ftex = tex;
+    return f;
+}
+
+static RgObject *mesh2_block(Ev *ev, const Ast *block, EvCursor *c)
+{
+    MeshIn in;
+    memset(&in, 0, sizeof in);
+    const Ast *fi = NULL, *ni = NULL;
+    int have_v = 0, per_vertex = 0, any_tex = 0;
+    const Ast *it;
+    while ((it = ev_peek(ev, c))) {
+        if (it->kind == A_KW && it->op == K_inside_vector) {
+            ev_next(ev, c);
+            in.inside = next_unit_vector(ev, c, "inside_vector");
+            in.has_inside = v3_len(in.inside) > 0;
+            continue;
+        }
+        if (it->kind != A_BLOCK) break;
+        switch (it->op) {
+        case K_vertex_vectors:
+            in.v = read_vectors(ev, it, &in.nv, 0);
+            have_v = 1;
+            break;
+        case K_normal_vectors: in.vn = read_vectors(ev, it, &in.nn, 1); break;
+        case K_uv_vectors: {            /* read and checked; uv_mapping is not supported yet */
+            Rd r;
+            rd_init(ev, &r, it);
+            uint32_t n = rd_count(&r);
+            for (uint32_t i = 0; i < n; i++) {
+                if (!rd_peek(&r)) rd_short(&r, "vectors", n, i);
+                (void)rd_vec(&r);
+            }
+            rd_end(&r, n, "vectors");
+            break;
+        }
+        case K_uv_indices: {
+            Rd r;
+            rd_init(ev, &r, it);
+            uint32_t n = rd_count(&r);
+            for (uint32_t i = 0; i < n; i++) {
+                if (!rd_peek(&r)) rd_short(&r, "index triples", n, i);
+                (void)rd_vec(&r);
+            }
+            rd_end(&r, n, "index triples");
+            break;
+        }
+        case K_texture_list: {
+            EvCursor tc;
+            ev_cursor_init(ev, &tc, it);
+            double n = ev_next_float(ev, &tc);
+            if (!(n >= 0) || n != floor(n) || n > 1e7) ev_error(ev, tc.last, "texture_list: invalid count %g", n);
+            in.ntex = (int)n;
+            in.texs = bld_alloc(ev, sizeof *in.texs * (size_t)(in.ntex + 1));
+            for (int i = 0; i < in.ntex; i++) {
+                const Ast *t = ev_next(ev, &tc);
+                if (!t) ev_error(ev, it->span, "texture_list: %d textures announced but only %d given", in.ntex, i);
+                if (t->kind != A_BLOCK || t->op != K_texture) bld_unexpected(ev, t, "texture_list");
+                in.texs[i] = bld_texture(ev, t);
+            }
+            const Ast *t = ev_next(ev, &tc);
+            if (t) ev_error(ev, t->span, "texture_list: more textures than the %d announced", in.ntex);
+            break;
+        }
+        case K_face_indices: fi = it; break;
+        case K_normal_indices: ni = it; break;
+        default:
+            goto done;
+        }
+        ev_next(ev, c);
+    }
+done:
+    if (!have_v) ev_error(ev, block->span, "mesh2 needs vertex_vectors");
+    if (!fi) ev_error(ev, block->span, "mesh2 needs face_indices");
+    uint32_t nf;
+    uint32_t (*f)[3] = read_indices(ev, fi, &nf, in.nv, 1, in.ntex, &in.ftex, &per_vertex, &any_tex);
+    if (!any_tex) in.ftex = NULL;
+    uint32_t (*fn)[3] = NULL;
+    if (ni) {
+        if (!in.vn) ev_error(ev, ni->span, "normal_indices without normal_vectors");
+        uint32_t nni;
+        fn = read_indices(ev, ni, &nni, in.nn, 0, 0, NULL, NULL, NULL);
+        if (nni != nf)
+            ev_error(ev, ni->span, "normal_indices has %u entries but face_indices has %u", nni, nf);
+    } else if (in.vn) {
+        if (in.nn < in.nv)          /* the face indices index the normals too */
+            for (uint32_t i = 0; i < nf; i++)
+                for (int k = 0; k < 3; k++)
+                    if (f[i][k] >= in.nn)
+                        ev_error(ev, fi->span, "Mesh normal index out of range: face %u uses normal %u "
+                                 "but normal_vectors has %u (no normal_indices given)", i, f[i][k], in.nn);
+        fn = f;
+    }
+    if (per_vertex)
+        ev_warning(ev, fi->span, "mesh2: interpolating three textures per face is not supported yet; "
+                   "each face uses its first texture");
+    /* drop degenerate faces (as POV-Ray does), keep the arrays parallel */
+    uint32_t (*ff)[3] = fn == f && fn ? bld_alloc(ev, (size_t)nf * sizeof *ff) : NULL;
+    if (ff) { memcpy(ff, f, (size_t)nf * sizeof *ff); fn = ff; }
+    uint32_t k = 0, ndegen = 0;
+    for (uint32_t i = 0; i < nf; i++) {
+        if (rt_mesh_face_degenerate(in.v[f[i][0]], in.v[f[i][1]], in.v[f[i][2]])) { ndegen++; continue; }
+        if (k != i) {
+            memcpy(f[k], f[i], sizeof f[k]);
+            if (fn) memcpy(fn[k], fn[i], sizeof fn[k]);
+            if (in.ftex) in.ftex[k] = in.ftex[i];
+        }
+        if (fn && !smooth_ok(in.v[f[k][0]], in.v[f[k][1]], in.v[f[k][2]], in.vn[fn[k][0]],
+                             in.vn[fn[k][1]], in.vn[fn[k][2]]))
+            fn[k][0] = RT_MESH_FLAT;
+        k++;
+    }
+    if (k == 0) ev_error(ev, block->span, "No triangles in triangle mesh.");
+    if (ndegen) ev_warning(ev, fi->span, "mesh2: %u degenerate triangle(s) dropped", ndegen);
+    in.f = f;
+    in.fn = fn;
+    in.nf = k;
+    return mesh_object(ev, block->span, &in);
+}
+
+/* ---- triangle { P1, P2, P3 }  smooth_triangle { P1, N1, P2, N2, P3, N3 } --------------------- */
+
+static RgObject *triangle_block(Ev *ev, const Ast *block, EvCursor *c)
+{
+    int smooth = block->op == K_smooth_triangle;
+    RtTri *t = bld_alloc(ev, sizeof *t);
+    for (int k = 0; k < 3; k++) {
+        t->p[k] = ev_next_vector(ev, c);
+        check_finite(ev, c->last, t->p[k], "triangle vertex");
+        if (smooth) t->n[k] = next_unit_vector(ev, c, "smooth_triangle normal");
+    }
+    V3 ng = v3_cross(v3_sub(t->p[0], t->p[1]), v3_sub(t->p[2], t->p[1]));
+    double len = v3_len(ng);
+    t->smooth = smooth;
+    if (len == 0.0) {
+        t->smooth = -1;
+        ev_warning(ev, block->span, "Degenerate triangle. Please remove.");
+    } else {
+        t->ng = v3_scale(ng, 1.0 / len);
+        if (smooth) {
+            double x = v3_dot(t->ng, t->n[0]), y = v3_dot(t->ng, t->n[1]), z = v3_dot(t->ng, t->n[2]);
+            if (!((x < 0 && y < 0 && z < 0) || (x > 0 && y > 0 && z > 0))) {
+                t->smooth = -1;       /* POV-Ray flags it degenerate: it is not rendered */
+                ev_warning(ev, block->span, "Degenerate triangle. Please remove.");
+            }
+        }
+    }
+    RgObject *o = new_object(ev, smooth ? RG_SMOOTH_TRIANGLE : RG_TRIANGLE, block->span);
+    o->u.tri.t = t;
+    return o;
+}
+
+/* ---- polygon { N, P1, ..., PN }: sub-polygons close on their first point, even-odd rule ------ */
+
+static RgObject *polygon_block(Ev *ev, const Ast *block, EvCursor *c)
+{
+    double dn = ev_next_float(ev, c);
+    Span ns = c->last;
+    if (!(dn == floor(dn)) || dn < 0 || dn > 1e8) ev_error(ev, ns, "polygon: invalid point count %g", dn);
+    int n = (int)dn;
+    if (n < 3) ev_error(ev, block->span, "Polygon needs at least three points.");
+    V3 *p = bld_alloc(ev, sizeof *p * (size_t)(n + 1));
+    for (int i = 0; i < n; i++) {
+        const Ast *a = ev_peek(ev, c);
+        if (!a || !ev_is_expr(a))
+            ev_error(ev, a ? a->span : block->span, "polygon: %d points announced but only %d given", n, i);
+        p[i] = ev_next_vector(ev, c);
+        check_finite(ev, c->last, p[i], "polygon point");
+    }
+    /* the plane (Newell's normal over all points: robust for concave outlines) */
+    V3 nz = v3(0, 0, 0), cen = v3(0, 0, 0);
+    for (int i = 0; i < n; i++) {
+        V3 a = p[i], b = p[(i + 1) % n];
+        nz.x += (a.y - b.y) * (a.z + b.z);
+        nz.y += (a.z - b.z) * (a.x + b.x);
+        nz.z += (a.x - b.x) * (a.y + b.y);
+        cen = v3_add(cen, a);
+    }
+    double nl = v3_len(nz);
+    if (!(nl > 0)) ev_error(ev, block->span, "polygon points are collinear (no plane)");
+    nz = v3_scale(nz, 1.0 / nl);
+    RtPoly *pl = bld_alloc(ev, sizeof *pl);
+    pl->origin = p[0];
+    pl->nz = nz;
+    V3 ex = fabs(nz.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
+    ex = v3_norm(v3_sub(ex, v3_scale(nz, v3_dot(ex, nz))));
+    pl->ex = ex;
+    pl->ey = v3_cross(nz, ex);
+    double scale = 0;
+    for (int i = 0; i < n; i++) scale = d_max(scale, v3_len(v3_sub(p[i], p[0])));
+    for (int i = 0; i < n; i++)
+        if (fabs(v3_dot(v3_sub(p[i], p[0]), nz)) > 1e-6 * (scale > 1 ? scale : 1))
+            ev_error(ev, block->span, "polygon points are not coplanar");
+    pl->pt = bld_alloc(ev, sizeof *pl->pt * (size_t)(2 * n + 2));
+    int ne = 0, start = 0;
+    pl->lo = v3(HUGE_VAL, HUGE_VAL, HUGE_VAL);
+    pl->hi = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+    for (int i = 0; i < n; i++) {
+        pl->lo = v3(d_min(pl->lo.x, p[i].x), d_min(pl->lo.y, p[i].y), d_min(pl->lo.z, p[i].z));
+        pl->hi = v3(d_max(pl->hi.x, p[i].x), d_max(pl->hi.y, p[i].y), d_max(pl->hi.z, p[i].z));
+    }
+    double (*uv)[2] = bld_alloc(ev, sizeof *uv * (size_t)(n + 1));
+    for (int i = 0; i < n; i++) {
+        V3 q = v3_sub(p[i], p[0]);
+        uv[i][0] = v3_dot(q, ex);
+        uv[i][1] = v3_dot(q, pl->ey);
+    }
+    int i = 0;
+    while (i < n) {
+        start = i;
+        int closed = 0;
+        for (i = start + 1; i < n; i++) {
+            memcpy(pl->pt[2 * ne], uv[i - 1], sizeof uv[0]);
+            memcpy(pl->pt[2 * ne + 1], uv[i], sizeof uv[0]);
+            ne++;
+            if (p[i].x == p[start].x && p[i].y == p[start].y && p[i].z == p[start].z) {
+                closed = 1;
+                i++;
+                break;
+            }
+        }
+        if (!closed) {
+            ev_warning(ev, block->span, "Polygon not closed. Closing it.");
+            memcpy(pl->pt[2 * ne], uv[n - 1], sizeof uv[0]);
+            memcpy(pl->pt[2 * ne + 1], uv[start], sizeof uv[0]);
+            ne++;
+        }
+    }
+    pl->nedges = ne;
+    RgObject *o = new_object(ev, RG_POLYGON, block->span);
+    o->u.poly.p = pl;
+    return o;
+}
+
+/* ---- entry ------------------------------------------------------------------------------------ */
+
+int bld_is_mesh_kw(int kw)
+{
+    return kw == K_mesh || kw == K_mesh2 || kw == K_triangle || kw == K_smooth_triangle ||
+           kw == K_polygon;
+}
+
+RgObject *bld_mesh_shape(Ev *ev, const Ast *block, EvCursor *c)
+{
+    switch (block->op) {
+    case K_mesh: return mesh_block(ev, block, c);
+    case K_mesh2: return mesh2_block(ev, block, c);
+    case K_polygon: return polygon_block(ev, block, c);
+    default: return triangle_block(ev, block, c);
+    }
+}

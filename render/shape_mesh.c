@@ -1,0 +1,447 @@
+/* shape_mesh.c — mesh / mesh2 geometry: the per-mesh binned-SAH BVH, the watertight
+ * (Woop–Benthin–Wald) ray–triangle test, smooth normals, inside_vector tests, shape ops. */
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include "render/mesh.h"
+#include "render/shape.h"
+
+#define MESH_TOL 1.0e-6      /* POV-Ray 3.7 mesh.cpp DEPTH_TOLERANCE */
+#define NBINS 16
+#define LEAF_MAX 4
+#define STACK 128
+
+/* ---- construction --------------------------------------------------------------------- */
+
+typedef struct Bld {
+    float (*bb)[6];          /* per-face bounds lo xyz, hi xyz */
+    float (*cen)[3];
+    uint32_t *idx;
+    RtMeshNode *nodes;
+    uint32_t nnodes;
+} Bld;
+
+typedef struct FBox { float lo[3], hi[3]; } FBox;
+
+static void fb_empty(FBox *b)
+{
+    for (int i = 0; i < 3; i++) { b->lo[i] = INFINITY; b->hi[i] = -INFINITY; }
+}
+
+static void fb_grow(FBox *b, const float *bb)
+{
+    for (int i = 0; i < 3; i++) {
+        if (bb[i] < b->lo[i]) b->lo[i] = bb[i];
+        if (bb[3 + i] > b->hi[i]) b->hi[i] = bb[3 + i];
+    }
+}
+
+static void fb_union(FBox *b, const FBox *o)
+{
+    for (int i = 0; i < 3; i++) {
+        if (o->lo[i] < b->lo[i]) b->lo[i] = o->lo[i];
+        if (o->hi[i] > b->hi[i]) b->hi[i] = o->hi[i];
+    }
+}
+
+static double fb_area(const FBox *b)
+{
+    double x = (double)b->hi[0] - b->lo[0], y = (double)b->hi[1] - b->lo[1],
+           z = (double)b->hi[2] - b->lo[2];
+    if (!(x >= 0 && y >= 0 && z >= 0)) return 0.0;
+    return x * y + y * z + z * x;
+}
+
+/* Partial quickselect: idx[first..first+count) split at the median centroid on axis ax. */
+static void median_split(Bld *B, int first, int count, int ax)
+{
+    int lo = first, hi = first + count - 1, k = first + count / 2;
+    while (lo < hi) {
+        float piv = B->cen[B->idx[(lo + hi) / 2]][ax];
+        int i = lo, j = hi;
+        while (i <= j) {
+            while (B->cen[B->idx[i]][ax] < piv) i++;
+            while (B->cen[B->idx[j]][ax] > piv) j--;
+            if (i <= j) { uint32_t t = B->idx[i]; B->idx[i] = B->idx[j]; B->idx[j] = t; i++; j--; }
+        }
+        if (k <= j) hi = j;
+        else if (k >= i) lo = i;
+        else break;
+    }
+}
+
+static void build(Bld *B, uint32_t ni, int first, int count, int depth)
+{
+    RtMeshNode *node = &B->nodes[ni];
+    FBox bb, cb;
+    fb_empty(&bb);
+    fb_empty(&cb);
+    for (int i = first; i < first + count; i++) {
+        uint32_t p = B->idx[i];
+        fb_grow(&bb, B->bb[p]);
+        for (int k = 0; k < 3; k++) {
+            float c = B->cen[p][k];
+            if (c < cb.lo[k]) cb.lo[k] = c;
+            if (c > cb.hi[k]) cb.hi[k] = c;
+        }
+    }
+    memcpy(node->lo, bb.lo, sizeof bb.lo);
+    memcpy(node->hi, bb.hi, sizeof bb.hi);
+    if (count <= 2) {
+        node->idx = (uint32_t)first;
+        node->count = (uint32_t)count;
+        return;
+    }
+    int best_axis = -1, best_split = 0;
+    double best_cost = HUGE_VAL;
+    int widest = 0;
+    double wext = -1;
+    for (int ax = 0; ax < 3; ax++) {
+        double ext = (double)cb.hi[ax] - cb.lo[ax];
+        if (ext > wext) { wext = ext; widest = ax; }
+        if (!(ext > 0)) continue;
+        FBox bins[NBINS];
+        int cnt[NBINS] = {0};
+        for (int i = 0; i < NBINS; i++) fb_empty(&bins[i]);
+        double k = NBINS / ext;
+        for (int i = first; i < first + count; i++) {
+            uint32_t p = B->idx[i];
+            int b = (int)((B->cen[p][ax] - cb.lo[ax]) * k);
+            b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
+            cnt[b]++;
+            fb_grow(&bins[b], B->bb[p]);
+        }
+        double rarea[NBINS];
+        int rcnt[NBINS];
+        FBox acc;
+        fb_empty(&acc);
+        int c = 0;
+        for (int i = NBINS - 1; i > 0; i--) {
+            fb_union(&acc, &bins[i]);
+            c += cnt[i];
+            rarea[i] = fb_area(&acc);
+            rcnt[i] = c;
+        }
+        fb_empty(&acc);
+        c = 0;
+        for (int i = 0; i < NBINS - 1; i++) {
+            fb_union(&acc, &bins[i]);
+            c += cnt[i];
+            if (c == 0 || rcnt[i + 1] == 0) continue;
+            double cost = fb_area(&acc) * c + rarea[i + 1] * rcnt[i + 1];
+            if (cost < best_cost) { best_cost = cost; best_axis = ax; best_split = i; }
+        }
+    }
+    double area = fb_area(&bb);
+    double leaf_cost = (double)count;
+    double split_cost = area > 0 ? 0.3 + best_cost / area : HUGE_VAL;
+    if (count <= LEAF_MAX && (best_axis < 0 || leaf_cost <= split_cost)) {
+        node->idx = (uint32_t)first;
+        node->count = (uint32_t)count;
+        return;
+    }
+    int mid;
+    if (best_axis < 0 || depth > 60) {
+        median_split(B, first, count, widest);
+        mid = first + count / 2;
+    } else {
+        double k = NBINS / ((double)cb.hi[best_axis] - cb.lo[best_axis]);
+        int i = first, j = first + count - 1;
+        while (i <= j) {
+            uint32_t p = B->idx[i];
+            int b = (int)((B->cen[p][best_axis] - cb.lo[best_axis]) * k);
+            b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
+            if (b <= best_split) i++;
+            else { B->idx[i] = B->idx[j]; B->idx[j] = p; j--; }
+        }
+        mid = i;
+        if (mid == first || mid == first + count) {
+            median_split(B, first, count, best_axis);
+            mid = first + count / 2;
+        }
+    }
+    uint32_t left = B->nnodes;
+    B->nnodes += 2;
+    node->idx = left;
+    node->count = 0;
+    build(B, left, first, mid - first, depth + 1);
+    build(B, left + 1, mid, first + count - mid, depth + 1);
+}
+
+static float f_down(double v)
+{
+    float f = (float)v;
+    if ((double)f > v) f = nextafterf(f, -INFINITY);
+    return f;
+}
+
+static float f_up(double v)
+{
+    float f = (float)v;
+    if ((double)f < v) f = nextafterf(f, INFINITY);
+    return f;
+}
+
+bool rt_mesh_face_degenerate(const float *a, const float *b, const float *c)
+{
+    double e1[3], e2[3];
+    for (int i = 0; i < 3; i++) { e1[i] = (double)b[i] - a[i]; e2[i] = (double)c[i] - a[i]; }
+    double nx = e1[1] * e2[2] - e1[2] * e2[1];
+    double ny = e1[2] * e2[0] - e1[0] * e2[2];
+    double nz = e1[0] * e2[1] - e1[1] * e2[0];
+    return nx == 0.0 && ny == 0.0 && nz == 0.0;
+}
+
+int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
+{
+    uint32_t n = m->nf;
+    m->nodes = NULL;
+    m->nnodes = 0;
+    m->lo = v3(HUGE_VAL, HUGE_VAL, HUGE_VAL);
+    m->hi = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
+    if (n == 0) return 0;
+    Bld B;
+    B.bb = malloc((size_t)n * sizeof *B.bb);
+    B.cen = malloc((size_t)n * sizeof *B.cen);
+    B.idx = malloc((size_t)n * sizeof *B.idx);
+    B.nodes = malloc((size_t)(2 * n + 2) * sizeof *B.nodes);
+    if (!B.bb || !B.cen || !B.idx || !B.nodes) goto oom;
+    for (uint32_t i = 0; i < n; i++) {
+        const float *a = m->v[m->f[i][0]], *b = m->v[m->f[i][1]], *c = m->v[m->f[i][2]];
+        for (int k = 0; k < 3; k++) {
+            float lo = a[k] < b[k] ? a[k] : b[k], hi = a[k] > b[k] ? a[k] : b[k];
+            if (c[k] < lo) lo = c[k];
+            if (c[k] > hi) hi = c[k];
+            B.bb[i][k] = lo;
+            B.bb[i][3 + k] = hi;
+            B.cen[i][k] = 0.5f * lo + 0.5f * hi;
+        }
+        B.idx[i] = i;
+    }
+    memset(&B.nodes[1], 0, sizeof B.nodes[1]);
+    B.nnodes = 2;
+    build(&B, 0, 0, (int)n, 0);
+    free(B.bb);
+    free(B.cen);
+    B.bb = NULL;
+    B.cen = NULL;
+    /* faces into leaf order (so no index indirection while tracing) */
+    uint32_t (*nf)[3] = malloc((size_t)n * sizeof *nf);
+    if (!nf) goto oom;
+    for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->f[B.idx[i]], sizeof nf[i]);
+    memcpy(m->f, nf, (size_t)n * sizeof *nf);
+    if (m->fn) {
+        for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->fn[B.idx[i]], sizeof nf[i]);
+        memcpy(m->fn, nf, (size_t)n * sizeof *nf);
+    }
+    free(nf);
+    m->nodes = alloc(ctx, (size_t)B.nnodes * sizeof *m->nodes);
+    if (!m->nodes) goto oom;
+    memcpy(m->nodes, B.nodes, (size_t)B.nnodes * sizeof *m->nodes);
+    m->nnodes = B.nnodes;
+    free(B.nodes);
+    free(B.idx);
+    for (uint32_t i = 0; i < m->nnodes; i++) {      /* round the float bounds outward */
+        RtMeshNode *nd = &m->nodes[i];
+        for (int k = 0; k < 3; k++) {
+            double ext = fabs((double)nd->lo[k]) + fabs((double)nd->hi[k]);
+            nd->lo[k] = f_down((double)nd->lo[k] - ext * 1e-7);
+            nd->hi[k] = f_up((double)nd->hi[k] + ext * 1e-7);
+        }
+    }
+    m->lo = v3(m->nodes[0].lo[0], m->nodes[0].lo[1], m->nodes[0].lo[2]);
+    m->hi = v3(m->nodes[0].hi[0], m->nodes[0].hi[1], m->nodes[0].hi[2]);
+    return 0;
+oom:
+    free(B.bb); free(B.cen); free(B.idx); free(B.nodes);
+    return -1;
+}
+
+/* ---- traversal ---------------------------------------------------------------------------- */
+
+typedef struct WRay {
+    double o[3], inv[3];
+    int kx, ky, kz;
+    double sx, sy, sz;
+    int nearx, neary, nearz;   /* 0: use lo as the near plane, 1: hi */
+} WRay;
+
+static void wray_init(WRay *r, V3 o, V3 d)
+{
+    double dd[3] = {d.x, d.y, d.z};
+    r->o[0] = o.x; r->o[1] = o.y; r->o[2] = o.z;
+    double ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
+    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    if (dd[kz] < 0) { int t = kx; kx = ky; ky = t; }
+    r->kx = kx; r->ky = ky; r->kz = kz;
+    r->sx = dd[kx] / dd[kz];
+    r->sy = dd[ky] / dd[kz];
+    r->sz = 1.0 / dd[kz];
+    for (int i = 0; i < 3; i++) {
+        double v = dd[i] == 0.0 ? 1e-300 : dd[i];
+        r->inv[i] = 1.0 / v;
+    }
+    r->nearx = dd[0] < 0; r->neary = dd[1] < 0; r->nearz = dd[2] < 0;
+}
+
+/* Entry distance of the node, or HUGE_VAL when the ray misses it within (tmin, tmax). */
+static inline double wslab(const RtMeshNode *n, const WRay *r, double tmin, double tmax)
+{
+    const float *lo = n->lo, *hi = n->hi;
+    double tnx = ((r->nearx ? hi[0] : lo[0]) - r->o[0]) * r->inv[0];
+    double tfx = ((r->nearx ? lo[0] : hi[0]) - r->o[0]) * r->inv[0];
+    double tny = ((r->neary ? hi[1] : lo[1]) - r->o[1]) * r->inv[1];
+    double tfy = ((r->neary ? lo[1] : hi[1]) - r->o[1]) * r->inv[1];
+    double tnz = ((r->nearz ? hi[2] : lo[2]) - r->o[2]) * r->inv[2];
+    double tfz = ((r->nearz ? lo[2] : hi[2]) - r->o[2]) * r->inv[2];
+    double t0 = tnx > tny ? tnx : tny;
+    if (tnz > t0) t0 = tnz;
+    if (tmin > t0) t0 = tmin;
+    double t1 = tfx < tfy ? tfx : tfy;
+    if (tfz < t1) t1 = tfz;
+    if (tmax < t1) t1 = tmax;
+    return t0 <= t1 ? t0 : HUGE_VAL;
+}
+
+/* Watertight test: edge functions of the triangle projected along the ray (shared edges give
+ * exactly opposite values, so a ray cannot slip between two triangles). Returns t or -1. */
+static inline double wtri(const WRay *r, const float *pa, const float *pb, const float *pc)
+{
+    int kx = r->kx, ky = r->ky, kz = r->kz;
+    double az_ = pa[kz] - r->o[kz], bz_ = pb[kz] - r->o[kz], cz_ = pc[kz] - r->o[kz];
+    double ax = (pa[kx] - r->o[kx]) - r->sx * az_, ay = (pa[ky] - r->o[ky]) - r->sy * az_;
+    double bx = (pb[kx] - r->o[kx]) - r->sx * bz_, by = (pb[ky] - r->o[ky]) - r->sy * bz_;
+    double cx = (pc[kx] - r->o[kx]) - r->sx * cz_, cy = (pc[ky] - r->o[ky]) - r->sy * cz_;
+    double u = cx * by - cy * bx;
+    double v = ax * cy - ay * cx;
+    double w = bx * ay - by * ax;
+    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return -1.0;
+    double det = u + v + w;
+    if (det == 0.0) return -1.0;
+    double tt = (u * az_ + v * bz_ + w * cz_) * r->sz;
+    return tt / det;
+}
+
+int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, double *tout)
+{
+    if (!m->nnodes) return -1;
+    WRay r;
+    wray_init(&r, o, d);
+    const RtMeshNode *nodes = m->nodes;
+    uint32_t stack[STACK];
+    double stack_t[STACK];
+    int sp = 0, found = -1;
+    if (wslab(&nodes[0], &r, tmin, tmax) == HUGE_VAL) return -1;
+    uint32_t cur = 0;
+    for (;;) {
+        const RtMeshNode *n = &nodes[cur];
+        if (n->count) {
+            for (uint32_t i = n->idx, e = n->idx + n->count; i < e; i++) {
+                const uint32_t *f = m->f[i];
+                double t = wtri(&r, m->v[f[0]], m->v[f[1]], m->v[f[2]]);
+                if (t > tmin && t < tmax) { tmax = t; found = (int)i; }
+            }
+        } else {
+            uint32_t l = n->idx, rr = n->idx + 1;
+            double tl = wslab(&nodes[l], &r, tmin, tmax), tr = wslab(&nodes[rr], &r, tmin, tmax);
+            if (tl != HUGE_VAL) {
+                if (tr != HUGE_VAL) {
+                    if (tr < tl) { uint32_t s = l; l = rr; rr = s; double st = tl; tl = tr; tr = st; }
+                    if (sp < STACK) { stack[sp] = rr; stack_t[sp] = tr; sp++; }
+                }
+                cur = l;
+                continue;
+            }
+            if (tr != HUGE_VAL) { cur = rr; continue; }
+        }
+        for (;;) {
+            if (sp == 0) {
+                if (found >= 0) *tout = tmax;
+                return found;
+            }
+            sp--;
+            if (stack_t[sp] <= tmax) break;
+        }
+        cur = stack[sp];
+    }
+}
+
+int rt_mesh_count(const RtMesh *m, V3 o, V3 d, double tmin)
+{
+    if (!m->nnodes) return 0;
+    WRay r;
+    wray_init(&r, o, d);
+    uint32_t stack[STACK];
+    int sp = 0, cnt = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const RtMeshNode *n = &m->nodes[stack[--sp]];
+        if (wslab(n, &r, tmin, HUGE_VAL) == HUGE_VAL) continue;
+        if (n->count) {
+            for (uint32_t i = n->idx, e = n->idx + n->count; i < e; i++) {
+                const uint32_t *f = m->f[i];
+                double t = wtri(&r, m->v[f[0]], m->v[f[1]], m->v[f[2]]);
+                if (t > tmin) cnt++;
+            }
+        } else if (sp + 2 <= STACK) {
+            stack[sp++] = n->idx;
+            stack[sp++] = n->idx + 1;
+        }
+    }
+    return cnt;
+}
+
+static V3 fv(const float *p) { return v3(p[0], p[1], p[2]); }
+
+V3 rt_mesh_normal(const RtMesh *m, uint32_t face, V3 p)
+{
+    const uint32_t *f = m->f[face];
+    V3 a = fv(m->v[f[0]]), b = fv(m->v[f[1]]), c = fv(m->v[f[2]]);
+    V3 ng = v3_cross(v3_sub(b, a), v3_sub(c, a));
+    if (!m->fn || m->fn[face][0] == RT_MESH_FLAT) return ng;
+    double nn = v3_dot(ng, ng);
+    if (!(nn > 0)) return ng;
+    double l1 = v3_dot(v3_cross(v3_sub(c, b), v3_sub(p, b)), ng) / nn;   /* weight of a */
+    double l2 = v3_dot(v3_cross(v3_sub(a, c), v3_sub(p, c)), ng) / nn;   /* weight of b */
+    double l3 = 1.0 - l1 - l2;
+    const uint32_t *fn = m->fn[face];
+    V3 r = v3_add(v3_add(v3_scale(fv(m->vn[fn[0]]), l1), v3_scale(fv(m->vn[fn[1]]), l2)),
+                  v3_scale(fv(m->vn[fn[2]]), l3));
+    return v3_dot(r, r) > 0 ? r : ng;
+}
+
+/* ---- shape operations ---------------------------------------------------------------------- */
+
+static int mesh_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
+{
+    double t;
+    int f = rt_mesh_nearest(o->u.mesh.m, ro, rd, tmin, tmax, &t);
+    if (f < 0) return 0;
+    out[0].t = t;
+    out[0].sub = f;
+    return 1;
+}
+
+static V3 mesh_normal(const RgObject *o, V3 p, int sub)
+{
+    return rt_mesh_normal(o->u.mesh.m, (uint32_t)sub, p);
+}
+
+static bool mesh_inside(const RgObject *o, V3 p)
+{
+    const RtMesh *m = o->u.mesh.m;
+    if (!m->has_inside) return false;      /* POV-Ray: a mesh without inside_vector has no inside */
+    const RtMesh *w = m->whole ? m->whole : m;
+    return (rt_mesh_count(w, p, m->inside_vec, 0.0) & 1) != 0;
+}
+
+static bool mesh_bounds(const RgObject *o, V3 *lo, V3 *hi)
+{
+    const RtMesh *m = o->u.mesh.m;
+    *lo = m->lo;
+    *hi = m->hi;
+    return m->nnodes > 0;
+}
+
+const RtShapeOps rt_shape_mesh = {mesh_isect, mesh_normal, mesh_inside, mesh_bounds, MESH_TOL};
