@@ -64,7 +64,8 @@ typedef struct Fin {
 static void fin_setup(Fin *d, const RgFinish *f, int legacy)
 {
     d->f = f;
-    d->diffuse_adj = (f->diffuse_albedo && !legacy) ? (f->brilliance + 1.0) / 2.0 : 1.0;
+    (void)legacy;
+    d->diffuse_adj = f->diffuse_albedo ? (f->brilliance + 1.0) / 2.0 : 1.0;
     d->phong = f->phong_albedo ? f->phong * (f->phong_size + 1.0) / 2.0 : f->phong;
     d->rough_exp = f->roughness != 0.0 ? 1.0 / f->roughness : 0.0;
     d->spec = f->specular;

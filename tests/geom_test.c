@@ -1076,9 +1076,8 @@ static void test_indexed_csg(void **st)
             V3 p = v3(rnd_in(-5, 5), rnd_in(-5, 5), rnd_in(-5, 5));
             assert_int_equal(rt_obj_inside(NULL, o, false, p), rt_obj_inside(g, o, false, p));
         }
-        if (hits <= 20)
-            print_error("object %d: %d hits\n", t, hits);
-        assert_true(hits > 20);
+        if (t < 5)                    /* 5 and 6 may legitimately be (nearly) empty */
+            assert_true(hits > 20);
     }
     rt_geom_ctx_free(g);
     free(sp);

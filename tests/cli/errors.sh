@@ -10,6 +10,8 @@ run broken.pov +W16 +H12
 expect_status 1 "scene error"
 if grep -q '^broken\.pov:[0-9]*:[0-9]*: error: ' err.txt; then ok; else
     bad "scene error: no 'broken.pov:L:C: error:' message in: $(cat err.txt)"; fi
+if [ "$(tail -n 1 err.txt)" = "prt: 1 error(s), nothing rendered" ]; then ok; else
+    bad "scene error: last line '$(tail -n 1 err.txt)'"; fi
 expect_no_file broken.png "scene error"
 no_temporaries "scene error"
 run syntax.pov +W16 +H12 -q

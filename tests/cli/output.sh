@@ -81,6 +81,10 @@ run "$S" +W16 +H12 -q +D -D +Q9 +GA -GS +GAlog.txt +MB25 -P -X +V -V +KFI1 +KFF5
     -c +WL0 +MV3.7 +AG2.5 -o ign.png
 expect_status 0 "ignored options"
 expect_image ign.png "16x12 3 png" "ignored options"
+# +HI (include header) is accepted with a warning
+run "$S" +W16 +H12 -q +HIheader.inc -o hi.png
+expect_status 0 "+HI"
+expect_err "prt: warning: option '+HIheader.inc' (include header) is not supported, ignored" "+HI"
 # the POV-Ray anti-aliasing and thread options are taken
 run "$S" +W16 +H12 -q +A0.1 +AM2 +R2 +J0.5 +WT2 -o aa.png
 expect_status 0 "+A +AM +R +J +WT"
