@@ -14,6 +14,8 @@ typedef struct EvOptions {
     int ndeclares;
     int quiet;                  /* #debug output suppressed */
     FILE *debug_out;            /* #debug / #warning text (stderr) */
+    volatile int *cancel;       /* REPL Ctrl-C: when set non-zero the evaluator should stop
+                                 * with an error at the next loop step (may be NULL) */
 } EvOptions;
 
 typedef struct Ev Ev;
@@ -32,5 +34,27 @@ const RgScene *ev_scene(Ev *ev);
 
 /* Stable text dump of a render graph (--dump-graph, tests); written by eval/bld_dump.c. */
 void bld_dump_scene(FILE *out, const RgScene *s);
+
+/* ---- REPL support (eval/ev_repl.c, added by the REPL) -------------------------------------
+ * A snapshot holds everything a top-level fragment can change: the global symbols (arrays
+ * copied deep), the scene's object and light lists, camera, background, globals, the
+ * builders' state (#default, camera in progress) and the random streams. Take one between
+ * fragments only (no macro or include open). ev_restore puts the Ev back exactly as it was
+ * (also after an evaluation was abandoned half-way by a longjmp) and frees the snapshot. */
+typedef struct EvSnapshot EvSnapshot;
+EvSnapshot *ev_snapshot(Ev *ev);
+void ev_restore(Ev *ev, EvSnapshot *snap);
+void ev_snapshot_free(EvSnapshot *snap);
+/* Like ev_run_ast, but an expression standing as a top-level item prints its value on `out`
+ * (one line each) instead of being an error. *nvalues (may be NULL) counts the values printed
+ * and *nother the other items evaluated. Returns 0, or -1 after errors were reported. */
+int ev_run_fragment(Ev *ev, const Ast *list, FILE *out, int *nvalues, int *nother);
+/* `.show NAME`: prints "NAME = value" (with the kind and where an object/macro was made)
+ * and returns 0, or returns -1 when NAME is not defined. */
+int ev_show(Ev *ev, const char *name, FILE *out);
+/* Whether an AST item is an expression (ev_is_expr, for callers outside eval/). */
+int ev_item_is_expr(const Ast *item);
+/* Whether name is currently defined as a macro. */
+int ev_is_macro_name(Ev *ev, const char *name);
 
 #endif

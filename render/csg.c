@@ -5,6 +5,7 @@
 #include "render/shape.h"
 #include "render/tolerance.h"
 #include "render/bvh.h"
+#include "render/mesh.h"
 
 const RtShapeOps *rt_shape_ops(RgKind k)
 {
@@ -16,6 +17,9 @@ const RtShapeOps *rt_shape_ops(RgKind k)
     case RG_DISC: return &rt_shape_disc;
     case RG_QUADRIC: return &rt_shape_quadric;
     case RG_TORUS: return &rt_shape_torus;
+    case RG_MESH: return &rt_shape_mesh;                  /* meshes issue (render/mesh.h) */
+    case RG_TRIANGLE: case RG_SMOOTH_TRIANGLE: return &rt_shape_triangle;
+    case RG_POLYGON: return &rt_shape_polygon;
     default: return NULL;
     }
 }

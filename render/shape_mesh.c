@@ -21,37 +21,6 @@ typedef struct Bld {
     uint32_t nnodes;
 } Bld;
 
-typedef struct FBox { float lo[3], hi[3]; } FBox;
-
-static void fb_empty(FBox *b)
-{
-    for (int i = 0; i < 3; i++) { b->lo[i] = INFINITY; b->hi[i] = -INFINITY; }
-}
-
-static void fb_grow(FBox *b, const float *bb)
-{
-    for (int i = 0; i < 3; i++) {
-        if (bb[i] < b->lo[i]) b->lo[i] = bb[i];
-        if (bb[3 + i] > b->hi[i]) b->hi[i] = bb[3 + i];
-    }
-}
-
-static void fb_union(FBox *b, const FBox *o)
-{
-    for (int i = 0; i < 3; i++) {
-        if (o->lo[i] < b->lo[i]) b->lo[i] = o->lo[i];
-        if (o->hi[i] > b->hi[i]) b->hi[i] = o->hi[i];
-    }
-}
-
-static double fb_area(const FBox *b)
-{
-    double x = (double)b->hi[0] - b->lo[0], y = (double)b->hi[1] - b->lo[1],
-           z = (double)b->hi[2] - b->lo[2];
-    if (!(x >= 0 && y >= 0 && z >= 0)) return 0.0;
-    return x * y + y * z + z * x;
-}
-
 /* Partial quickselect: idx[first..first+count) split at the median centroid on axis ax. */
 static void median_split(Bld *B, int first, int count, int ax)
 {
@@ -70,72 +39,103 @@ static void median_split(Bld *B, int first, int count, int ax)
     }
 }
 
+static inline float fmin_(float a, float b) { return a < b ? a : b; }
+static inline float fmax_(float a, float b) { return a > b ? a : b; }
+
+static inline void grow6(float *b, const float *p)
+{
+    b[0] = fmin_(b[0], p[0]); b[1] = fmin_(b[1], p[1]); b[2] = fmin_(b[2], p[2]);
+    b[3] = fmax_(b[3], p[3]); b[4] = fmax_(b[4], p[4]); b[5] = fmax_(b[5], p[5]);
+}
+
+static inline double area6(const float *b)
+{
+    double x = (double)b[3] - b[0], y = (double)b[4] - b[1], z = (double)b[5] - b[2];
+    if (!(x >= 0 && y >= 0 && z >= 0)) return 0.0;
+    return x * y + y * z + z * x;
+}
+
+static inline void empty6(float *b)
+{
+    b[0] = b[1] = b[2] = INFINITY;
+    b[3] = b[4] = b[5] = -INFINITY;
+}
+
+static inline int bin_of(float c, float lo, double k)
+{
+    int b = (int)((c - lo) * k);
+    return b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
+}
+
 static void build(Bld *B, uint32_t ni, int first, int count, int depth)
 {
     RtMeshNode *node = &B->nodes[ni];
-    FBox bb, cb;
-    fb_empty(&bb);
-    fb_empty(&cb);
+    float bb[6], cb[6];
+    empty6(bb);
+    empty6(cb);
     for (int i = first; i < first + count; i++) {
         uint32_t p = B->idx[i];
-        fb_grow(&bb, B->bb[p]);
-        for (int k = 0; k < 3; k++) {
-            float c = B->cen[p][k];
-            if (c < cb.lo[k]) cb.lo[k] = c;
-            if (c > cb.hi[k]) cb.hi[k] = c;
-        }
+        grow6(bb, B->bb[p]);
+        const float *c = B->cen[p];
+        cb[0] = fmin_(cb[0], c[0]); cb[1] = fmin_(cb[1], c[1]); cb[2] = fmin_(cb[2], c[2]);
+        cb[3] = fmax_(cb[3], c[0]); cb[4] = fmax_(cb[4], c[1]); cb[5] = fmax_(cb[5], c[2]);
     }
-    memcpy(node->lo, bb.lo, sizeof bb.lo);
-    memcpy(node->hi, bb.hi, sizeof bb.hi);
+    memcpy(node->lo, bb, 3 * sizeof(float));
+    memcpy(node->hi, bb + 3, 3 * sizeof(float));
     if (count <= 2) {
         node->idx = (uint32_t)first;
         node->count = (uint32_t)count;
         return;
     }
-    int best_axis = -1, best_split = 0;
-    double best_cost = HUGE_VAL;
+    /* binned SAH, all three axes in one pass over the faces */
+    float bins[3][NBINS][6];
+    int cnt[3][NBINS];
+    double k[3];
     int widest = 0;
     double wext = -1;
     for (int ax = 0; ax < 3; ax++) {
-        double ext = (double)cb.hi[ax] - cb.lo[ax];
+        double ext = (double)cb[3 + ax] - cb[ax];
         if (ext > wext) { wext = ext; widest = ax; }
-        if (!(ext > 0)) continue;
-        FBox bins[NBINS];
-        int cnt[NBINS] = {0};
-        for (int i = 0; i < NBINS; i++) fb_empty(&bins[i]);
-        double k = NBINS / ext;
-        for (int i = first; i < first + count; i++) {
-            uint32_t p = B->idx[i];
-            int b = (int)((B->cen[p][ax] - cb.lo[ax]) * k);
-            b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
-            cnt[b]++;
-            fb_grow(&bins[b], B->bb[p]);
+        k[ax] = ext > 0 ? NBINS / ext : 0.0;
+        for (int b = 0; b < NBINS; b++) { empty6(bins[ax][b]); cnt[ax][b] = 0; }
+    }
+    for (int i = first; i < first + count; i++) {
+        uint32_t p = B->idx[i];
+        const float *c = B->cen[p], *pb = B->bb[p];
+        for (int ax = 0; ax < 3; ax++) {
+            int b = bin_of(c[ax], cb[ax], k[ax]);
+            cnt[ax][b]++;
+            grow6(bins[ax][b], pb);
         }
+    }
+    int best_axis = -1, best_split = 0;
+    double best_cost = HUGE_VAL;
+    for (int ax = 0; ax < 3; ax++) {
+        if (!(k[ax] > 0)) continue;
         double rarea[NBINS];
         int rcnt[NBINS];
-        FBox acc;
-        fb_empty(&acc);
+        float acc[6];
+        empty6(acc);
         int c = 0;
         for (int i = NBINS - 1; i > 0; i--) {
-            fb_union(&acc, &bins[i]);
-            c += cnt[i];
-            rarea[i] = fb_area(&acc);
+            grow6(acc, bins[ax][i]);
+            c += cnt[ax][i];
+            rarea[i] = area6(acc);
             rcnt[i] = c;
         }
-        fb_empty(&acc);
+        empty6(acc);
         c = 0;
         for (int i = 0; i < NBINS - 1; i++) {
-            fb_union(&acc, &bins[i]);
-            c += cnt[i];
+            grow6(acc, bins[ax][i]);
+            c += cnt[ax][i];
             if (c == 0 || rcnt[i + 1] == 0) continue;
-            double cost = fb_area(&acc) * c + rarea[i + 1] * rcnt[i + 1];
+            double cost = area6(acc) * c + rarea[i + 1] * rcnt[i + 1];
             if (cost < best_cost) { best_cost = cost; best_axis = ax; best_split = i; }
         }
     }
-    double area = fb_area(&bb);
-    double leaf_cost = (double)count;
+    double area = area6(bb);
     double split_cost = area > 0 ? 0.3 + best_cost / area : HUGE_VAL;
-    if (count <= LEAF_MAX && (best_axis < 0 || leaf_cost <= split_cost)) {
+    if (count <= LEAF_MAX && (best_axis < 0 || (double)count <= split_cost)) {
         node->idx = (uint32_t)first;
         node->count = (uint32_t)count;
         return;
@@ -145,13 +145,12 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
         median_split(B, first, count, widest);
         mid = first + count / 2;
     } else {
-        double k = NBINS / ((double)cb.hi[best_axis] - cb.lo[best_axis]);
         int i = first, j = first + count - 1;
+        float lo = cb[best_axis];
+        double kk = k[best_axis];
         while (i <= j) {
             uint32_t p = B->idx[i];
-            int b = (int)((B->cen[p][best_axis] - cb.lo[best_axis]) * k);
-            b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
-            if (b <= best_split) i++;
+            if (bin_of(B->cen[p][best_axis], lo, kk) <= best_split) i++;
             else { B->idx[i] = B->idx[j]; B->idx[j] = p; j--; }
         }
         mid = i;
