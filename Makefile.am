@@ -26,5 +26,7 @@ include eval/build.am
 include render/geom.am
 include render/trace.am
 include render/pattern.am
+include render/mesh.am
 include cli/cli.am
+include cli/repl.am
 include tests/tests.am

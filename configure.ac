@@ -18,6 +18,7 @@ AC_PATH_PROG([POVRAY], [povray])
 
 PKG_CHECK_MODULES([OIIO], [OpenImageIO])
 PKG_CHECK_MODULES([CMOCKA], [cmocka])
+PKG_CHECK_MODULES([EDIT], [libedit])
 AC_CHECK_LIB([pthread], [pthread_create], [], [AC_MSG_ERROR([pthreads are required])])
 AC_CHECK_LIB([m], [cos])
 

@@ -5,9 +5,12 @@
 #include <unistd.h>
 
 #include "cli/options.h"
+#include "cli/repl.h"
 
 int main(int argc, char **argv)
 {
+    if (argc >= 2 && (!strcmp(argv[1], "-i") || !strcmp(argv[1], "repl")))
+        return repl_main(argc - 1, argv + 1);   /* the REPL (cli/repl.c) */
     CliOptions o;
     cli_options_init(&o);
     int rc = cli_parse_args(&o, argc, argv);

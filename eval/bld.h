@@ -77,6 +77,11 @@ RgLight *bld_light_copy(Ev *ev, const RgLight *l);   /* with its looks_like obje
 void bld_place_object(Ev *ev, RgObject *o);
 void bld_place_light(Ev *ev, const RgLight *l);
 
+/* ---- bld_mesh.c (meshes issue): triangle, smooth_triangle, polygon, mesh, mesh2 ---- */
+int bld_is_mesh_kw(int kw);
+/* Reads the shape's own items from c (the caller then reads the object modifiers). */
+RgObject *bld_mesh_shape(Ev *ev, const Ast *block, EvCursor *c);
+
 /* ---- bld_material.c ---- */
 RgFinish *bld_new_finish(Ev *ev, const RgFinish *base);   /* NULL base: POV defaults */
 RgPigment *bld_pigment(Ev *ev, const Ast *block, const RgPigment *base);
@@ -88,7 +93,7 @@ RgInterior *bld_interior(Ev *ev, const Ast *block, const RgInterior *base);
 BldMaterial *bld_material(Ev *ev, const Ast *block, const BldMaterial *base);
 RgTexture *bld_tex_copy_layer(Ev *ev, const RgTexture *t);  /* one layer, next kept */
 RgTexture *bld_tex_copy_chain(Ev *ev, const RgTexture *t);
-RgTexture *bld_default_texture(Ev *ev);                     /* fresh copy of #default */
+RgTexture *bld_default_texture(Ev *ev);                     /* the #default texture (shared) */
 int bld_color_item(Ev *ev, const Ast *it);    /* whether `it` starts a colour */
 RgColor bld_next_color(Ev *ev, EvCursor *c);  /* reads a colour (with a leading color kw) */
 /* A leading identifier or array element of that kind: consumed, its value in *out; else NULL

@@ -165,10 +165,14 @@ static void interior(FILE *o, const RgInterior *in, int depth)
 static const char *kind_name(RgKind k)
 {
     static const char *const n[RG__KIND_COUNT] = {
-        "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-        "union", "merge", "intersection", "difference",
+        [RG_SPHERE] = "sphere", [RG_BOX] = "box", [RG_PLANE] = "plane",
+        [RG_CYLINDER] = "cylinder", [RG_CONE] = "cone", [RG_DISC] = "disc",
+        [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
+        [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection",
+        [RG_DIFFERENCE] = "difference", [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle",
+        [RG_SMOOTH_TRIANGLE] = "smooth_triangle", [RG_POLYGON] = "polygon",
     };
-    return (unsigned)k < RG__KIND_COUNT ? n[k] : "?";
+    return (unsigned)k < RG__KIND_COUNT && n[k] ? n[k] : "?";
 }
 
 static void object(FILE *o, const RgObject *ob, int depth)
@@ -212,8 +216,10 @@ static void object(FILE *o, const RgObject *ob, int depth)
         fputs(" major ", o); num(o, ob->u.torus.major);
         fputs(" minor ", o); num(o, ob->u.torus.minor);
         break;
-    default:
+    case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE:
         fprintf(o, " (%d)", ob->nkids);
+        break;
+    default:   /* meshes: their data is dumped by the meshes issue's tests */
         break;
     }
     static const struct { unsigned bit; const char *name; } flags[] = {

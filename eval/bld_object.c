@@ -10,19 +10,36 @@ static const char *obj_kind_name(RgKind k)
         [RG_CYLINDER] = "cylinder", [RG_CONE] = "cone", [RG_DISC] = "disc",
         [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
         [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection", [RG_DIFFERENCE] = "difference",
+        [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle", [RG_SMOOTH_TRIANGLE] = "smooth_triangle",
+        [RG_POLYGON] = "polygon",
     };
-    return (unsigned)k < RG__KIND_COUNT ? names[k] : "object";
+    return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
 }
+
+static int is_csg(RgKind k)
+{
+    return k == RG_UNION || k == RG_MERGE || k == RG_INTERSECTION || k == RG_DIFFERENCE;
+}
+
+/* Meshes (triangle, smooth_triangle, polygon, mesh, mesh2) are built by eval/bld_mesh.c (the
+ * meshes issue). It is linked once render/mesh.am is part of the build; that fragment defines
+ * PRT_WITH_MESH (AM_CPPFLAGS += -DPRT_WITH_MESH) to route the mesh keywords to it. */
+#ifdef PRT_WITH_MESH
+static int is_mesh_kw(int kw) { return bld_is_mesh_kw(kw); }
+#else
+static int is_mesh_kw(int kw) { (void)kw; return 0; }
+#endif
 
 /* Shapes POV-Ray 3.7 has that prt does not build yet (a located error, never silence). */
 static int is_unsupported_shape_kw(int kw)
 {
+    if (is_mesh_kw(kw)) return 0;
     switch (kw) {
     case K_bicubic_patch: case K_blob: case K_cubic: case K_height_field: case K_isosurface:
-    case K_julia_fractal: case K_lathe: case K_mesh: case K_mesh2: case K_parametric:
-    case K_poly: case K_polygon: case K_polynomial: case K_prism: case K_quartic: case K_sor:
-    case K_sphere_sweep: case K_superellipsoid: case K_text: case K_triangle:
-    case K_smooth_triangle: case K_ovus:
+    case K_julia_fractal: case K_lathe: case K_parametric:
+    case K_poly: case K_polynomial: case K_prism: case K_quartic: case K_sor:
+    case K_sphere_sweep: case K_superellipsoid: case K_text: case K_ovus:
+    case K_mesh: case K_mesh2: case K_triangle: case K_smooth_triangle: case K_polygon:
         return 1;
     default:
         return 0;
@@ -37,7 +54,7 @@ int bld_is_object_kw(int kw)
     case K_difference: case K_object: case K_light_source:
         return 1;
     default:
-        return is_unsupported_shape_kw(kw);
+        return is_mesh_kw(kw) || is_unsupported_shape_kw(kw);
     }
 }
 
@@ -470,7 +487,7 @@ static void csg_add(Ev *ev, RgObject *o, Value *v, const Ast *it)
     for (int i = 0; i < kb->nlights; i++) add_light(ev, o, kb->lights[i]);
     kb->lights = NULL;
     kb->nlights = 0;
-    if (k->kind >= RG_UNION && k->nkids == 0) return;
+    if (is_csg(k->kind) && k->nkids == 0) return;
     o->kids = grow(ev, o->kids, o->nkids, sizeof *o->kids);
     o->kids[o->nkids++] = k;
 }
@@ -555,6 +572,10 @@ void bld_object_value(Ev *ev, const Ast *block, Value *out)
     } else if (block->op == K_union || block->op == K_merge || block->op == K_intersection
                || block->op == K_difference) {
         o = csg(ev, block, &c);
+#ifdef PRT_WITH_MESH
+    } else if (bld_is_mesh_kw(block->op)) {
+        o = bld_mesh_shape(ev, block, &c);     /* eval/bld_mesh.c (meshes issue) */
+#endif
     } else {
         o = shape(ev, block, &c);
     }
@@ -608,7 +629,7 @@ void bld_place_light(Ev *ev, const RgLight *l)
 void bld_place_object(Ev *ev, RgObject *o)
 {
     take_lights(ev, o);
-    if (o->kind >= RG_UNION && o->nkids == 0) return;   /* lights only */
+    if (is_csg(o->kind) && o->nkids == 0) return;   /* lights only */
     Inherit none = {NULL, NULL, NULL, 0, -1};
     post(ev, o, none);
     RgScene *s = ev->scene;

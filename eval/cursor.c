@@ -49,11 +49,13 @@ static void level_end(Ev *ev, EvCursor *c)
     switch (L->kind) {
     case LV_WHILE:
         if (core->breaking) { core->breaking = 0; c->depth--; return; }
+        ev_check_cancel(ev, L->node->span);
         if (ev_bool(ev, L->node->kids[0])) { L->i = 0; return; }
         c->depth--;
         return;
     case LV_FOR: {
         if (core->breaking) { core->breaking = 0; c->depth--; return; }
+        ev_check_cancel(ev, L->node->span);
         const Ast *n = L->node;
         Value *v = ev_lookup(ev, n->str);
         if (!v || v->kind != V_FLOAT)

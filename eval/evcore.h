@@ -83,6 +83,12 @@ _Noreturn void ev_abort(Ev *ev);   /* longjmp out after errors already reported 
 Ast *ev_parsed_file(Ev *ev, uint32_t id, int *incomplete);
 void ev_trim_trail(Ev *ev);        /* before a "too deep" error: keep only the outer notes */
 
+/* EvOptions.cancel (REPL Ctrl-C): checked at every loop step and macro call. */
+static inline void ev_check_cancel(Ev *ev, Span at)
+{
+    if (ev->opt.cancel && *ev->opt.cancel) ev_error(ev, at, "interrupted");
+}
+
 /* symtab.c */
 void evs_init(Ev *ev);
 void evs_free(Ev *ev);
@@ -93,6 +99,8 @@ Sym *evs_find(Ev *ev, const char *name);            /* innermost first, refs not
 Sym *evs_find_in(Frame *f, const char *name);
 Sym *evs_define(Ev *ev, Frame *f, const char *name); /* create or reuse */
 int evs_undef(Ev *ev, const char *name);
+const char *evs_suggest(Ev *ev, const char *name);   /* "did you mean" or NULL */
+_Noreturn void ev_undeclared(Ev *ev, Span at, const char *name);   /* the error, with it */
 static inline Value *evs_value(Sym *s) { return s ? (s->ref ? s->ref : &s->v) : NULL; }
 
 /* value.c */

@@ -282,7 +282,7 @@ static Value *index_slot(Ev *ev, const Ast *e, Value *tmp)
     Value *base;
     if (b->kind == A_IDENT) {
         base = ev_lookup(ev, b->str);
-        if (!base) ev_error(ev, b->span, "undeclared identifier '%s'", b->str);
+        if (!base) ev_undeclared(ev, b->span, b->str);
     } else {
         ev_eval(ev, b, tmp);
         base = tmp;
@@ -313,7 +313,7 @@ Value *ev_index_slot(Ev *ev, const Ast *e, Value *tmp) { return index_slot(ev, e
 static void ident(Ev *ev, const Ast *e, Value *out)
 {
     Value *v = ev_lookup(ev, e->str);
-    if (!v) ev_error(ev, e->span, "undeclared identifier '%s'", e->str);
+    if (!v) ev_undeclared(ev, e->span, e->str);
     if (ev->core->any_deprecated) {
         Sym *s = evs_find(ev, e->str);
         if (s && s->deprecated && !(s->depr_once && s->depr_warned)) {
@@ -331,7 +331,7 @@ static void call(Ev *ev, const Ast *e, Value *out)
 {
     if (!e->str) { ev_builtin(ev, e, out); return; }
     Value *v = ev_lookup(ev, e->str);
-    if (!v) ev_error(ev, e->span, "undeclared identifier '%s'", e->str);
+    if (!v) ev_undeclared(ev, e->span, e->str);
     if (v->kind == V_MACRO) { ev_macro_value(ev, e, v->u.macro, out); return; }
     if (v->kind == V_FUNCTION) { ev_call_function(ev, e, v->u.fn, out); return; }
     ev_error(ev, e->span, "'%s' is %s, not a macro or function", e->str, ev_value_desc(v));

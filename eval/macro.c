@@ -8,6 +8,7 @@ void ev_macro_enter(Ev *ev, const Ast *call, const Ast *m)
 {
     EvCore *core = ev->core;
     int np = m->op;
+    ev_check_cancel(ev, call->span);
     if ((int)call->nkids != np)
         ev_error(ev, call->span, "macro '%s' takes %d argument%s, not %u", m->str, np,
                  np == 1 ? "" : "s", call->nkids);
@@ -25,6 +26,9 @@ void ev_macro_enter(Ev *ev, const Ast *call, const Ast *m)
             Value *v = ev_lookup(ev, a->str);
             Sym *s = evs_find(ev, a->str);
             if (v && s && (s->ref == v || &s->v == v)) { refs[i] = v; continue; }
+            if (!v)
+                ev_error(ev, a->span, "cannot pass the undefined identifier '%s' to macro '%s' "
+                         "(declare it first)", a->str, m->str);
         } else if (a->kind == A_INDEX) {        /* an array element: by reference too */
             const Ast *b = a;
             while (b->kind == A_INDEX) b = b->kids[0];

@@ -203,3 +203,66 @@ void ev_declare(Ev *ev, const char *name, const Value *v, int local)
     ev_value_copy(ev, &tmp, v);
     *evs_value(s) = tmp;
 }
+
+/* edit distance between a and b, or limit+1 when it exceeds limit */
+static int edit_distance(const char *a, const char *b, int limit)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 64 || lb > 64) return limit + 1;
+    if ((la > lb ? la - lb : lb - la) > (size_t)limit) return limit + 1;
+    int row[65];
+    for (size_t j = 0; j <= lb; j++) row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int prev = row[0], best;
+        row[0] = (int)i;
+        best = row[0];
+        for (size_t j = 1; j <= lb; j++) {
+            int cur = row[j];
+            int sub = prev + (a[i - 1] != b[j - 1]);
+            int del = row[j] + 1, ins = row[j - 1] + 1;
+            row[j] = sub < del ? (sub < ins ? sub : ins) : (del < ins ? del : ins);
+            prev = cur;
+            if (row[j] < best) best = row[j];
+        }
+        if (best > limit) return limit + 1;
+    }
+    return row[lb];
+}
+
+/* A visible identifier close to `name` (for "did you mean"), or a keyword, or NULL. */
+const char *evs_suggest(Ev *ev, const char *name)
+{
+    EvCore *c = ev->core;
+    const char *best = NULL;
+    size_t len = strlen(name);
+    if (len < 3) return NULL;
+    int bestd = len <= 5 ? 1 : 2;
+    const int limit = bestd;
+    for (int i = c->nframes - 1; i >= 0; i--) {
+        Frame *f = &c->frames[i];
+        for (uint32_t k = 0; f->tab && k < f->cap; k++) {
+            Sym *s = f->tab[k];
+            if (!s || evs_value(s)->kind == V_NONE) continue;
+            int d = edit_distance(name, s->name, bestd);
+            if (d <= bestd && (d < bestd || !best)) { best = s->name; bestd = d; }
+        }
+        if (f->kind == FR_FUNC)
+            for (int k = 0; k < f->np; k++) {
+                int d = edit_distance(name, f->pnames[k], bestd);
+                if (d <= bestd && (d < bestd || !best)) { best = f->pnames[k]; bestd = d; }
+            }
+    }
+    if (!best) {
+        const char *k = kw_suggest(name, len);
+        if (k && edit_distance(name, k, limit) <= limit) best = k;
+    }
+    return best;
+}
+
+_Noreturn void ev_undeclared(Ev *ev, Span at, const char *name)
+{
+    const char *s = evs_suggest(ev, name);
+    if (s && strcmp(s, name) != 0)
+        ev_error(ev, at, "undeclared identifier '%s' (did you mean '%s'?)", name, s);
+    ev_error(ev, at, "undeclared identifier '%s'", name);
+}

@@ -164,6 +164,7 @@ typedef struct Query {
     RtIsect best;
     const Xform *best_pxf;
     uint64_t tests;
+    bool any;               /* rt_occluded: the first hit ends the query */
 } Query;
 
 static void test_entry(Query *q, const Entry *e, double *tmax)
@@ -181,13 +182,50 @@ static void test_entry(Query *q, const Entry *e, double *tmax)
         q->best = h;
         q->best_pxf = e->pxf;
         q->found = true;
+        if (q->any)
+            *tmax = -HUGE_VAL;      /* no box passes the slab test any more: traversal ends */
     }
 }
 
 static void leaf_fn(void *ctx, uint32_t prim, double *tmax)
 {
     Query *q = ctx;
+    if (q->any && q->found)
+        return;
     test_entry(q, &q->a->bounded[prim], tmax);
+}
+
+static void count_query(const RtAccel *a, const Query *q, uint64_t visits)
+{
+    /* spread threads over slots by their stack address (approximate, low contention) */
+    int slot_i = (int)((((uintptr_t)q >> 14) * 0x9E3779B97F4A7C15ull) >> 58) % STAT_SLOTS;
+    StatSlot *slot = (StatSlot *)&a->stats[slot_i];
+    atomic_fetch_add_explicit(&slot->rays, 1, memory_order_relaxed);
+    atomic_fetch_add_explicit(&slot->node_visits, visits, memory_order_relaxed);
+    atomic_fetch_add_explicit(&slot->prim_tests, q->tests, memory_order_relaxed);
+}
+
+bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags)
+{
+    Query q;
+    q.a = a;
+    q.o = ray->o;
+    q.d = ray->d;
+    q.tmin = tmin;
+    q.skip = rt_skip_mask(flags);
+    q.found = false;
+    q.best_pxf = NULL;
+    q.tests = 0;
+    q.any = true;
+    if (tmax > TOL_MAX_DIST)
+        tmax = TOL_MAX_DIST;
+    uint64_t visits = 0;
+    for (int i = 0; i < a->nunbounded && !q.found; i++)
+        test_entry(&q, &a->unbounded[i], &tmax);
+    if (!q.found)
+        visits = rt_bvh_traverse(&a->bvh, ray->o, ray->d, tmin, &tmax, leaf_fn, &q);
+    count_query(a, &q, visits);
+    return q.found;
 }
 
 bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags,
@@ -202,18 +240,13 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     q.found = false;
     q.best_pxf = NULL;
     q.tests = 0;
+    q.any = false;
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
     for (int i = 0; i < a->nunbounded; i++)
         test_entry(&q, &a->unbounded[i], &tmax);
     uint64_t visits = rt_bvh_traverse(&a->bvh, ray->o, ray->d, tmin, &tmax, leaf_fn, &q);
-
-    /* spread threads over slots by their stack address (approximate, low contention) */
-    int slot_i = (int)((((uintptr_t)&q >> 14) * 0x9E3779B97F4A7C15ull) >> 58) % STAT_SLOTS;
-    StatSlot *slot = (StatSlot *)&a->stats[slot_i];
-    atomic_fetch_add_explicit(&slot->rays, 1, memory_order_relaxed);
-    atomic_fetch_add_explicit(&slot->node_visits, visits, memory_order_relaxed);
-    atomic_fetch_add_explicit(&slot->prim_tests, q.tests, memory_order_relaxed);
+    count_query(a, &q, visits);
 
     if (!q.found)
         return false;

@@ -38,6 +38,10 @@ void rt_accel_free(RtAccel *a);
 bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags,
                   RtHit *hit);
 
+/* Whether rt_intersect would find a hit (same tmin, tmax, flags), stopping at the first one
+ * found instead of looking for the nearest: for shadow rays when every object is opaque. */
+bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags);
+
 /* Whether world point p is inside object o (CSG semantics, inverse respected). */
 bool rt_inside(const RgObject *o, V3 p);
 

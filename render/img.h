@@ -1,4 +1,4 @@
-/* img.h — the C face of the one C++ file that wraps OpenImageIO: image read, write, compare. */
+/* img.h — the C face of the one C++ file that wraps OpenImageIO (image read, write, compare), loaded on demand. */
 #ifndef PRT_IMG_H
 #define PRT_IMG_H
 
@@ -34,6 +34,18 @@ typedef struct ImgDiff {
  * When heat_path is non-NULL writes a heat map of the per-pixel difference there. */
 int img_compare(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
                 const char *heat_path, char *err, size_t errlen);
+
+/* Added by H11. The functions above are OpenImageIO's, from the module prt-oiio.so, which is
+ * dlopen()ed once per process (its ~260 libraries take 0.5-2 s to load); every call above
+ * waits until it is loaded, loading it if nobody has started to. When the module cannot be
+ * loaded they fail with "cannot load the image module prt-oiio.so: <reason>".
+ * img_preload() starts loading it on a background thread and returns at once, so that the load
+ * overlaps other work; it does nothing when a load has already started. */
+void img_preload(void);
+/* Waits until a load that img_preload() started has ended (returns at once when none did).
+ * Call it before the process exits on a path that made no img_* call: exiting while the
+ * loader thread is still running the libraries' constructors is not safe. */
+void img_preload_wait(void);
 
 #ifdef __cplusplus
 }

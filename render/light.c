@@ -92,9 +92,16 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
     if (t->level > c->max_level)
         return rgb1(0);
     t->shadow_rays++;
-    RtInteriors ins = eye->ins;
     RtRay r = {p, dir};
     double depth = dist;
+    if (c->all_opaque) {
+        /* the loop below would stop at the nearest hit, which is opaque: any hit will do */
+        if (depth - RT_SHADOW_TOL > RT_SHADOW_TOL &&
+            rt_occluded(c->accel, &r, RT_SHADOW_TOL, depth - RT_SHADOW_TOL, RT_RAY_SHADOW))
+            return rgb1(0);
+        return col;
+    }
+    RtInteriors ins = eye->ins;
     for (;;) {
         RtHit h;
         if (!(depth - RT_SHADOW_TOL > RT_SHADOW_TOL))

@@ -60,6 +60,25 @@ static void needs_object(const RgObject *o, Needs *n, int depth)
         needs_object(o->kids[i], n, depth + 1);
 }
 
+/* Whether rt_object_opaque holds for o and everything under it (too deep: assume not). */
+static int object_all_opaque(const RgObject *o, int depth)
+{
+    if (!o)
+        return 1;
+    if (depth > 200 || !rt_object_opaque(o))
+        return 0;
+    for (int i = 0; i < o->nkids; i++)
+        if (!object_all_opaque(o->kids[i], depth + 1))
+            return 0;
+    for (int i = 0; i < o->nclip; i++)
+        if (!object_all_opaque(o->clip[i], depth + 1))
+            return 0;
+    for (int i = 0; i < o->nbound; i++)
+        if (!object_all_opaque(o->bound[i], depth + 1))
+            return 0;
+    return 1;
+}
+
 static void left_out_add(char *buf, size_t cap, const char *what)
 {
     size_t len = strlen(buf);
@@ -197,6 +216,9 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
             casting = 1;
     c.want_shadows = casting && scene->nobjects > 0;
     c.want_reflection = nd.reflect;
+    c.all_opaque = 1;
+    for (int i = 0; i < scene->nobjects && c.all_opaque; i++)
+        c.all_opaque = object_all_opaque(scene->objects[i], 0);
     c.want_refraction = nd.transmit;
     if (!c.want_shadows)
         left_out_add(st.left_out, sizeof st.left_out,

@@ -13,10 +13,12 @@
 
 /* ---- construction --------------------------------------------------------------------- */
 
+/* Faces are partitioned by value (not through an index array), so every pass over a node
+ * reads memory sequentially. */
+typedef struct Prim { float bb[6]; float c[3]; uint32_t id; } Prim;
+
 typedef struct Bld {
-    float (*bb)[6];          /* per-face bounds lo xyz, hi xyz */
-    float (*cen)[3];
-    uint32_t *idx;
+    Prim *pr;
     RtMeshNode *nodes;
     uint32_t nnodes;
 } Bld;
@@ -26,12 +28,12 @@ static void median_split(Bld *B, int first, int count, int ax)
 {
     int lo = first, hi = first + count - 1, k = first + count / 2;
     while (lo < hi) {
-        float piv = B->cen[B->idx[(lo + hi) / 2]][ax];
+        float piv = B->pr[(lo + hi) / 2].c[ax];
         int i = lo, j = hi;
         while (i <= j) {
-            while (B->cen[B->idx[i]][ax] < piv) i++;
-            while (B->cen[B->idx[j]][ax] > piv) j--;
-            if (i <= j) { uint32_t t = B->idx[i]; B->idx[i] = B->idx[j]; B->idx[j] = t; i++; j--; }
+            while (B->pr[i].c[ax] < piv) i++;
+            while (B->pr[j].c[ax] > piv) j--;
+            if (i <= j) { Prim t = B->pr[i]; B->pr[i] = B->pr[j]; B->pr[j] = t; i++; j--; }
         }
         if (k <= j) hi = j;
         else if (k >= i) lo = i;
@@ -61,10 +63,10 @@ static inline void empty6(float *b)
     b[3] = b[4] = b[5] = -INFINITY;
 }
 
-static inline int bin_of(float c, float lo, double k)
+static inline int bin_of(float c, float lo, double k, int nb)
 {
     int b = (int)((c - lo) * k);
-    return b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
+    return b < 0 ? 0 : b >= nb ? nb - 1 : b;
 }
 
 static void build(Bld *B, uint32_t ni, int first, int count, int depth)
@@ -74,15 +76,15 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
     empty6(bb);
     empty6(cb);
     for (int i = first; i < first + count; i++) {
-        uint32_t p = B->idx[i];
-        grow6(bb, B->bb[p]);
-        const float *c = B->cen[p];
+        const Prim *p = &B->pr[i];
+        grow6(bb, p->bb);
+        const float *c = p->c;
         cb[0] = fmin_(cb[0], c[0]); cb[1] = fmin_(cb[1], c[1]); cb[2] = fmin_(cb[2], c[2]);
         cb[3] = fmax_(cb[3], c[0]); cb[4] = fmax_(cb[4], c[1]); cb[5] = fmax_(cb[5], c[2]);
     }
     memcpy(node->lo, bb, 3 * sizeof(float));
     memcpy(node->hi, bb + 3, 3 * sizeof(float));
-    if (count <= 2) {
+    if (count <= 3) {
         node->idx = (uint32_t)first;
         node->count = (uint32_t)count;
         return;
@@ -93,19 +95,30 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
     double k[3];
     int widest = 0;
     double wext = -1;
+    int nb = count < NBINS ? count : NBINS;   /* small nodes: fewer bins (less set-up) */
     for (int ax = 0; ax < 3; ax++) {
         double ext = (double)cb[3 + ax] - cb[ax];
         if (ext > wext) { wext = ext; widest = ax; }
-        k[ax] = ext > 0 ? NBINS / ext : 0.0;
-        for (int b = 0; b < NBINS; b++) { empty6(bins[ax][b]); cnt[ax][b] = 0; }
+        k[ax] = ext > 0 ? nb / ext : 0.0;
+        for (int b = 0; b < nb; b++) { empty6(bins[ax][b]); cnt[ax][b] = 0; }
     }
-    for (int i = first; i < first + count; i++) {
-        uint32_t p = B->idx[i];
-        const float *c = B->cen[p], *pb = B->bb[p];
-        for (int ax = 0; ax < 3; ax++) {
-            int b = bin_of(c[ax], cb[ax], k[ax]);
+    if (count > 1024) {               /* big nodes: the widest axis only (3x cheaper) */
+        for (int ax = 0; ax < 3; ax++)
+            if (ax != widest) k[ax] = 0.0;
+        int ax = widest;
+        for (int i = first; i < first + count; i++) {
+            int b = bin_of(B->pr[i].c[ax], cb[ax], k[ax], nb);
             cnt[ax][b]++;
-            grow6(bins[ax][b], pb);
+            grow6(bins[ax][b], B->pr[i].bb);
+        }
+    } else {
+        for (int i = first; i < first + count; i++) {
+            const float *c = B->pr[i].c, *pb = B->pr[i].bb;
+            for (int ax = 0; ax < 3; ax++) {
+                int b = bin_of(c[ax], cb[ax], k[ax], nb);
+                cnt[ax][b]++;
+                grow6(bins[ax][b], pb);
+            }
         }
     }
     int best_axis = -1, best_split = 0;
@@ -117,7 +130,7 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
         float acc[6];
         empty6(acc);
         int c = 0;
-        for (int i = NBINS - 1; i > 0; i--) {
+        for (int i = nb - 1; i > 0; i--) {
             grow6(acc, bins[ax][i]);
             c += cnt[ax][i];
             rarea[i] = area6(acc);
@@ -125,7 +138,7 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
         }
         empty6(acc);
         c = 0;
-        for (int i = 0; i < NBINS - 1; i++) {
+        for (int i = 0; i < nb - 1; i++) {
             grow6(acc, bins[ax][i]);
             c += cnt[ax][i];
             if (c == 0 || rcnt[i + 1] == 0) continue;
@@ -149,9 +162,8 @@ static void build(Bld *B, uint32_t ni, int first, int count, int depth)
         float lo = cb[best_axis];
         double kk = k[best_axis];
         while (i <= j) {
-            uint32_t p = B->idx[i];
-            if (bin_of(B->cen[p][best_axis], lo, kk) <= best_split) i++;
-            else { B->idx[i] = B->idx[j]; B->idx[j] = p; j--; }
+            if (bin_of(B->pr[i].c[best_axis], lo, kk, nb) <= best_split) i++;
+            else { Prim t = B->pr[i]; B->pr[i] = B->pr[j]; B->pr[j] = t; j--; }
         }
         mid = i;
         if (mid == first || mid == first + count) {
@@ -200,37 +212,31 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     m->hi = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
     if (n == 0) return 0;
     Bld B;
-    B.bb = malloc((size_t)n * sizeof *B.bb);
-    B.cen = malloc((size_t)n * sizeof *B.cen);
-    B.idx = malloc((size_t)n * sizeof *B.idx);
+    B.pr = malloc((size_t)n * sizeof *B.pr);
     B.nodes = malloc((size_t)(2 * n + 2) * sizeof *B.nodes);
-    if (!B.bb || !B.cen || !B.idx || !B.nodes) goto oom;
+    if (!B.pr || !B.nodes) goto oom;
     for (uint32_t i = 0; i < n; i++) {
         const float *a = m->v[m->f[i][0]], *b = m->v[m->f[i][1]], *c = m->v[m->f[i][2]];
         for (int k = 0; k < 3; k++) {
             float lo = a[k] < b[k] ? a[k] : b[k], hi = a[k] > b[k] ? a[k] : b[k];
             if (c[k] < lo) lo = c[k];
             if (c[k] > hi) hi = c[k];
-            B.bb[i][k] = lo;
-            B.bb[i][3 + k] = hi;
-            B.cen[i][k] = 0.5f * lo + 0.5f * hi;
+            B.pr[i].bb[k] = lo;
+            B.pr[i].bb[3 + k] = hi;
+            B.pr[i].c[k] = 0.5f * lo + 0.5f * hi;
         }
-        B.idx[i] = i;
+        B.pr[i].id = i;
     }
     memset(&B.nodes[1], 0, sizeof B.nodes[1]);
     B.nnodes = 2;
     build(&B, 0, 0, (int)n, 0);
-    free(B.bb);
-    free(B.cen);
-    B.bb = NULL;
-    B.cen = NULL;
     /* faces into leaf order (so no index indirection while tracing) */
     uint32_t (*nf)[3] = malloc((size_t)n * sizeof *nf);
     if (!nf) goto oom;
-    for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->f[B.idx[i]], sizeof nf[i]);
+    for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->f[B.pr[i].id], sizeof nf[i]);
     memcpy(m->f, nf, (size_t)n * sizeof *nf);
     if (m->fn) {
-        for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->fn[B.idx[i]], sizeof nf[i]);
+        for (uint32_t i = 0; i < n; i++) memcpy(nf[i], m->fn[B.pr[i].id], sizeof nf[i]);
         memcpy(m->fn, nf, (size_t)n * sizeof *nf);
     }
     free(nf);
@@ -239,7 +245,7 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     memcpy(m->nodes, B.nodes, (size_t)B.nnodes * sizeof *m->nodes);
     m->nnodes = B.nnodes;
     free(B.nodes);
-    free(B.idx);
+    free(B.pr);
     for (uint32_t i = 0; i < m->nnodes; i++) {      /* round the float bounds outward */
         RtMeshNode *nd = &m->nodes[i];
         for (int k = 0; k < 3; k++) {
@@ -252,7 +258,7 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     m->hi = v3(m->nodes[0].hi[0], m->nodes[0].hi[1], m->nodes[0].hi[2]);
     return 0;
 oom:
-    free(B.bb); free(B.cen); free(B.idx); free(B.nodes);
+    free(B.pr); free(B.nodes);
     return -1;
 }
 

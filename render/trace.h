@@ -67,6 +67,7 @@ typedef struct RtCtx {
     const RtLightPre *lpre;     /* one per scene light */
     RtRGB irid_wl;              /* iridescence wavelengths */
     int noise_generator;
+    int all_opaque;             /* every object is opaque: a shadow ray ends at its first hit */
 } RtCtx;
 
 /* Interiors a ray is currently inside (innermost last); id distinguishes objects that share the

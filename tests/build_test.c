@@ -210,6 +210,9 @@ int main(int argc, char **argv)
     static const char *const files[] = {
         "objects.test", "modifiers.test", "csg.test", "materials.test", "camera.test",
         "lights.test", "scene.test", "errors.test", "includes.test",
+#ifdef PRT_WITH_MESH
+        "mesh.test",          /* meshes are built by eval/bld_mesh.c (render/mesh.am) */
+#endif
     };
     const char *srcdir = getenv("srcdir");
     if (!srcdir) srcdir = ".";

@@ -1,5 +1,7 @@
-/* eval_test.c — data-driven evaluator tests (tests/eval/NAME.test): SDL fragments with their exact
- * #debug output or exact diagnostics, run through prs_parse and ev_run_ast; prints TAP.
+/* eval_test.c — the evaluator's data-driven tests (tests/eval/NAME.test), printed as TAP. */
+/* Each case is an SDL fragment with its exact #debug output or exact diagnostics, run through
+ * prs_parse and ev_run_ast. `eval_test --bless FILE...` rewrites the expected sections with
+ * the actual results (review the diff before committing).
  *
  * A .test file holds cases; text outside cases is commentary:
  *   %% description

@@ -15,11 +15,14 @@
 #             (the same definition for both; start-up and parse are in the CPU time): POV-Ray
 #             "Rays:" + "Shadow Ray Tests:", prt "Total Rays:"
 # and the ratios prt/POV-Ray, with the issue's targets beside them (trace <= 0.5x on every scene,
-# parse of loop100k <= 0.1x, wall of tiny <= 0.1x). It is a measurement, not a test: the exit
+# parse of loop100k <= 0.1x, wall of tiny <= 0.1x; for the generated meshes mesh100k and mesh1m
+# (tests/bench/gen_mesh.sh, meshes issue): parse+build <= 0.2x, trace <= 0.33x, peak <= 0.5x —
+# prt builds each mesh's BVH while parsing, so its build time is inside its parse time). It is a measurement, not a test: the exit
 # status is 0 unless a renderer could not run at all. Run it on an otherwise idle machine.
 #
 # Options: --prt PATH  --povray PATH  --runs N (3)  --threads "1 2" (1)  --size WxH (640x480)
-#          --out DIR (tests/out/bench)  --scenes "reflective glass loop100k tiny"  --keep-logs
+#          --out DIR (tests/out/bench)  --keep-logs
+#          --scenes "reflective glass loop100k tiny mesh100k mesh1m"
 
 set -u
 
@@ -29,7 +32,7 @@ runs=3
 threads=1
 size=640x480
 out=tests/out/bench
-scenes="reflective glass loop100k tiny"
+scenes="reflective glass loop100k tiny mesh100k mesh1m"
 
 while [ $# -gt 0 ]; do
     case $1 in
@@ -59,6 +62,17 @@ command -v "$povray" >/dev/null 2>&1 || { echo "bench.sh: povray not found: POV-
 [ $have_prt = 1 ] || [ $have_pov = 1 ] || exit 2
 
 sh "$here/gen.sh" "$out" >/dev/null || exit 2
+mesh_specs=
+for s in $scenes; do
+    case $s in
+        mesh100k) mesh_specs="$mesh_specs mesh100k:100000" ;;
+        mesh1m) mesh_specs="$mesh_specs mesh1m:1000000" ;;
+    esac
+done
+if [ -n "$mesh_specs" ]; then
+    # shellcheck disable=SC2086
+    sh "$here/gen_mesh.sh" "$out" $mesh_specs >/dev/null || exit 2
+fi
 out=$(cd "$out" && pwd)
 mkdir -p "$out/logs"
 w=${size%x*}; h=${size#*x}
@@ -171,6 +185,13 @@ awk -F'\t' -v scenes="$scenes" -v threads="$threads" '
             tgt = "trace <= 0.5x: " verdict(rawratio(m["prt", 5], m["povray", 5]), 0.5)
             if (s == "loop100k") tgt = tgt "; parse <= 0.1x: " verdict(rawratio(m["prt", 3], m["povray", 3]), 0.1)
             if (s == "tiny") tgt = "wall <= 0.1x: " verdict(rawratio(m["prt", 1], m["povray", 1]), 0.1) "; " tgt
+            if (s ~ /^mesh/) {
+                pbp = (m["prt", 3] != "-") ? m["prt", 3] + (m["prt", 4] != "-" ? m["prt", 4] : 0) : "-"
+                pbv = (m["povray", 3] != "-") ? m["povray", 3] + (m["povray", 4] != "-" ? m["povray", 4] : 0) : "-"
+                tgt = "parse+build " ratio(pbp, pbv) " <= 0.2x: " verdict(rawratio(pbp, pbv), 0.2) \
+                      "; trace <= 0.33x: " verdict(rawratio(m["prt", 5], m["povray", 5]), 0.33) \
+                      "; peak <= 0.5x: " verdict(rawratio(m["prt", 2], m["povray", 2]), 0.5)
+            }
             printf "%-11s %3s  %-11s %8s %8s %8s %8s %8s %8s %11s   %s\n", "", "", "prt/povray", rw, rc, rp, rb, rt, rm, rr, tgt
         }
     }' "$results"

@@ -1,0 +1,229 @@
+/* img_load.c — img.h for libprt.a: loads the OpenImageIO module prt-oiio.so (render/img.cpp) and forwards to it. */
+/*
+ * prt does not link OpenImageIO: Debian's libOpenImageIO pulls in ~260 shared libraries whose
+ * loading costs 0.5-2 s, while a small render takes milliseconds. Every image is still read,
+ * written and compared by OpenImageIO, through the module, which is dlopen()ed once per
+ * process: either by img_preload() on a background thread (so that the load overlaps parsing
+ * and tracing), or by the first img_* call. Every img_* call waits for that load to end.
+ *
+ * The module's handle and entry points are the one piece of process-wide state here: a
+ * module is loaded once per process by nature. It is written only by the loader, under
+ * img_lock, and read only after img_state has become IMG_LOADED under that lock.
+ *
+ * Module search: $PRT_OIIO_MODULE when set (then only that file), else prt-oiio.so beside
+ * the executable (/proc/self/exe) or up to two directories above it (the build tree, for
+ * tests/cli/img_test), else $(pkglibdir)/prt-oiio.so.
+ */
+#include "render/img.h"
+
+#include <dlfcn.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#ifndef PRT_PKGLIBDIR
+#define PRT_PKGLIBDIR "/usr/local/lib/prt"
+#endif
+
+#define IMG_MODULE "prt-oiio.so"
+
+typedef int (*ImgWriteFn)(const char *, const ImgBuf *, char *, size_t);
+typedef int (*ImgReadFn)(const char *, ImgBuf *, char *, size_t);
+typedef int (*ImgCompareFn)(const ImgBuf *, const ImgBuf *, double, ImgDiff *, const char *,
+                            char *, size_t);
+
+enum { IMG_IDLE, IMG_LOADING, IMG_LOADED };
+
+typedef struct ImgModule {
+    ImgWriteFn write;       /* all three set, or all NULL with error[] saying why */
+    ImgReadFn read;
+    ImgCompareFn compare;
+    char error[1024];
+} ImgModule;
+
+static pthread_mutex_t img_lock = PTHREAD_MUTEX_INITIALIZER;
+static pthread_cond_t img_loaded = PTHREAD_COND_INITIALIZER;
+static int img_state = IMG_IDLE;
+static ImgModule img_module;
+
+static void set_err(char *err, size_t errlen, const char *msg)
+{
+    if (err && errlen > 0)
+        snprintf(err, errlen, "%s", msg);
+}
+
+/* Opens one candidate; returns the handle or NULL with the loader's message in why. */
+static void *try_open(const char *path, char *why, size_t whylen)
+{
+    dlerror();
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        const char *e = dlerror();
+        snprintf(why, whylen, "%s", e ? e : path);
+    }
+    return h;
+}
+
+/* Finds and opens the module: fills m (entry points, or the reason it failed). */
+static void load_module(ImgModule *m)
+{
+    char why[sizeof m->error] = "";
+    void *h = NULL;
+    const char *env = getenv("PRT_OIIO_MODULE");
+    if (env && *env) {
+        h = try_open(env, why, sizeof why);
+    } else {
+        char cand[4096 + sizeof IMG_MODULE + 1];
+        char dir[4096];
+        ssize_t n = readlink("/proc/self/exe", dir, sizeof dir - 1);
+        int found_file = 0;     /* a candidate existed but did not load: keep its reason */
+        if (n > 0) {
+            dir[n] = '\0';
+            for (int up = 0; up < 3 && !h; up++) {  /* beside prt, or up to two levels above */
+                char *s = strrchr(dir, '/');
+                if (!s)
+                    break;
+                *s = '\0';
+                snprintf(cand, sizeof cand, "%s/" IMG_MODULE, dir);
+                if (access(cand, F_OK) != 0)
+                    continue;
+                char w[sizeof why];
+                h = try_open(cand, w, sizeof w);
+                if (!h && !found_file) {
+                    memcpy(why, w, sizeof why);
+                    found_file = 1;
+                }
+            }
+        }
+        if (!h) {
+            char w[sizeof why];
+            h = try_open(PRT_PKGLIBDIR "/" IMG_MODULE, w, sizeof w);
+            if (!h && !found_file)
+                memcpy(why, w, sizeof why);
+        }
+    }
+    if (h) {
+        m->write = (ImgWriteFn)dlsym(h, "prt_oiio_write");
+        m->read = (ImgReadFn)dlsym(h, "prt_oiio_read");
+        m->compare = (ImgCompareFn)dlsym(h, "prt_oiio_compare");
+        if (m->write && m->read && m->compare)
+            return;
+        const char *e = dlerror();
+        snprintf(why, sizeof why, "%s", e ? e : "not a prt image module");
+        m->write = NULL;
+        m->read = NULL;
+        m->compare = NULL;
+        dlclose(h);
+    }
+    snprintf(m->error, sizeof m->error, "cannot load the image module " IMG_MODULE ": %s", why);
+}
+
+static void finish_load(void)
+{
+    pthread_mutex_lock(&img_lock);
+    img_state = IMG_LOADED;
+    pthread_cond_broadcast(&img_loaded);
+    pthread_mutex_unlock(&img_lock);
+}
+
+static void *loader_thread(void *arg)
+{
+    (void)arg;
+    load_module(&img_module);
+    finish_load();
+    return NULL;
+}
+
+void img_preload(void)
+{
+    pthread_mutex_lock(&img_lock);
+    if (img_state != IMG_IDLE) {
+        pthread_mutex_unlock(&img_lock);
+        return;
+    }
+    img_state = IMG_LOADING;
+    pthread_mutex_unlock(&img_lock);
+
+    /* The loader takes no signals: they stay with the threads that handle them. */
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    pthread_attr_t attr;
+    pthread_t t;
+    int started = 0;
+    if (pthread_attr_init(&attr) == 0) {
+        pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
+        started = pthread_create(&t, &attr, loader_thread, NULL) == 0;
+        pthread_attr_destroy(&attr);
+    }
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (!started) {             /* no thread: load here and now */
+        load_module(&img_module);
+        finish_load();
+    }
+}
+
+void img_preload_wait(void)
+{
+    pthread_mutex_lock(&img_lock);
+    while (img_state == IMG_LOADING)
+        pthread_cond_wait(&img_loaded, &img_lock);
+    pthread_mutex_unlock(&img_lock);
+}
+
+/* The loaded module (loading it now when nobody has started to), or NULL with err set. */
+static const ImgModule *module(char *err, size_t errlen)
+{
+    pthread_mutex_lock(&img_lock);
+    int load_here = img_state == IMG_IDLE;
+    if (load_here)
+        img_state = IMG_LOADING;
+    while (!load_here && img_state == IMG_LOADING)
+        pthread_cond_wait(&img_loaded, &img_lock);
+    pthread_mutex_unlock(&img_lock);
+    if (load_here) {
+        load_module(&img_module);
+        finish_load();
+    }
+    if (!img_module.write) {
+        set_err(err, errlen, img_module.error);
+        return NULL;
+    }
+    return &img_module;
+}
+
+int img_write(const char *path, const ImgBuf *img, char *err, size_t errlen)
+{
+    const ImgModule *m = module(err, errlen);
+    return m ? m->write(path, img, err, errlen) : -1;
+}
+
+int img_read(const char *path, ImgBuf *img, char *err, size_t errlen)
+{
+    if (img) {
+        img->width = img->height = img->channels = 0;
+        img->pix = NULL;
+    }
+    const ImgModule *m = module(err, errlen);
+    return m ? m->read(path, img, err, errlen) : -1;
+}
+
+int img_compare(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
+                const char *heat_path, char *err, size_t errlen)
+{
+    const ImgModule *m = module(err, errlen);
+    return m ? m->compare(a, b, thresh, out, heat_path, err, errlen) : -1;
+}
+
+/* Pixels are malloc()ed (by the module, with the same C library): no need for the module. */
+void img_free(ImgBuf *img)
+{
+    if (!img)
+        return;
+    free(img->pix);
+    img->pix = NULL;
+    img->width = img->height = img->channels = 0;
+}
