@@ -23,6 +23,7 @@ include lexer/lexer.am
 include parser/parser.am
 include eval/core.am
 include eval/build.am
+include eval/texture.am
 include render/geom.am
 include render/trace.am
 include render/pattern.am

@@ -183,7 +183,7 @@ static char *dir_of(const char *path)
     return fmt("%.*s", (int)(s - path), path);
 }
 
-int cli_run_compare(const CliOptions *o, const char *self)
+static int run_compare(const CliOptions *o, const char *self)
 {
     char *scene = cli_scene_path(o->input);
     if (access(scene, R_OK) != 0) {
@@ -262,6 +262,7 @@ int cli_run_compare(const CliOptions *o, const char *self)
 
     int rc = 2;
     double t_pov = 0, t_prt = 0;
+    img_preload();      /* OpenImageIO loads on a thread while the two renderers run */
     int st_pov = run_child(pov.v, pov_log, &t_pov);
     int ok = !cmp_interrupted && render_ok("povray", st_pov, pov_log, pov_png);
     int st_prt = ok ? run_child(mine.v, prt_log, &t_prt) : -1;
@@ -316,5 +317,12 @@ int cli_run_compare(const CliOptions *o, const char *self)
     free(prt_log);
     free(dir);
     free(scene);
+    return rc;
+}
+
+int cli_run_compare(const CliOptions *o, const char *self)
+{
+    int rc = run_compare(o, self);
+    img_preload_wait();     /* a load that was started must end before prt exits */
     return rc;
 }

@@ -6,11 +6,14 @@
 
 #include "cli/options.h"
 #include "cli/repl.h"
+#include "cli/signature.h"
 
 int main(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "-i") || !strcmp(argv[1], "repl")))
         return repl_main(argc - 1, argv + 1);   /* the REPL (cli/repl.c) */
+    if (cli_signature_requested(argc, argv))
+        return cli_signature_main(argc, argv);  /* --signature (cli/signature.c) */
     CliOptions o;
     cli_options_init(&o);
     int rc = cli_parse_args(&o, argc, argv);

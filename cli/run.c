@@ -152,13 +152,15 @@ static void print_summary(const CliOptions *o, const char *scene, const char *ou
     fputs(rule, stderr);
 }
 
-int cli_run_render(const CliOptions *o)
+static int run_render(const CliOptions *o, double t_start)
 {
-    double t_start = now();
     char *scene = open_scene(o);
     if (!scene)
         return 1;
     char *out = o->output_to_file ? cli_output_path(o) : NULL;
+    /* OpenImageIO's ~260 libraries load on a thread while the scene is parsed and traced */
+    if (out)
+        img_preload();
     install_signals();
 
     SrcSet *src = src_new();
@@ -257,6 +259,14 @@ done:
     src_free(src);
     free(out);
     free(scene);
+    return rc;
+}
+
+int cli_run_render(const CliOptions *o)
+{
+    double t_start = now();
+    int rc = run_render(o, t_start);
+    img_preload_wait();     /* whatever the outcome, a load that was started ends before exit */
     return rc;
 }
 

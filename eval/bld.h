@@ -102,6 +102,21 @@ const Ast *bld_peek_value_of(Ev *ev, EvCursor *c, VKind kind, Value *out);
 /* A keyword naming a pattern (checker, bumps, gradient, ...). */
 int bld_is_pattern_kw(int kw);
 
+/* ---- bld_pattern.c (textures issue): patterns, modifiers, warps, blend maps ---- */
+int bld_pattern_kind(int kw);          /* RtPatKind of a pattern keyword, or -1 */
+/* One pigment/normal item (pattern keyword with its operands and list, color_map,
+ * pigment_map, normal_map, slope_map, bump_size, accuracy, pattern modifier): handled and 1,
+ * else 0. *owned says whether the pattern data is already private to p / n. */
+int bld_pigment_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgPigment *p, int *owned);
+void bld_pigment_pattern_done(Ev *ev, RgPigment *p, int owned);
+int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int *owned);
+void bld_normal_pattern_done(Ev *ev, RgNormal *n, int owned);
+/* The items of a pigment / normal body read from a cursor (map entries: [v BODY]). */
+RgPigment *bld_pigment_body(Ev *ev, EvCursor *c, const RgPigment *base);
+RgNormal *bld_normal_body(Ev *ev, EvCursor *c, const RgNormal *base);
+/* A copy of p moved by t, sub-pigments (pigment_map, lists) moved too. */
+RgPigment *bld_pattern_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t);
+
 /* ---- bld_xform.c ---- */
 /* If `it` (just returned by ev_next) is translate/rotate/scale/matrix/transform, reads its
  * operand and stores the transform in *out, returning 1; else returns 0. */

@@ -113,15 +113,22 @@ static RgPigment *new_pigment(Ev *ev, const RgPigment *base)
     return p;
 }
 
-/* pigment { [PIGMENT_IDENT] [COLOR] [quick_color COLOR] [TRANSFORMS] }
- * (patterns come with the textures issue and are a located error for now) */
+/* pigment { [PIGMENT_IDENT] [COLOR | PATTERN [list] [color_map|pigment_map] [modifiers]]
+ *           [quick_color COLOR] [TRANSFORMS] } — patterns through eval/bld_pattern.c */
 RgPigment *bld_pigment(Ev *ev, const Ast *block, const RgPigment *base)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
+    return bld_pigment_body(ev, &c, base);
+}
+
+RgPigment *bld_pigment_body(Ev *ev, EvCursor *cp, const RgPigment *base)
+{
+#define c (*cp)
     Value v;
     if (bld_peek_value_of(ev, &c, V_PIGMENT, &v)) base = v.u.pig;
     RgPigment *p = new_pigment(ev, base ? base : bld_default_texture(ev)->pigment);
+    int owned = 0;       /* whether p->pattern is private to p */
     const Ast *it;
     Xform xf;
     while ((it = ev_peek(ev, &c))) {
@@ -135,14 +142,17 @@ RgPigment *bld_pigment(Ev *ev, const Ast *block, const RgPigment *base)
         }
         it = ev_next(ev, &c);
         if (bld_xform_item(ev, &c, it, &xf)) {
-            bld_xf_apply(ev, &p->xf, &xf);
+            p = bld_pattern_xf_pigment(ev, p, &xf);
         } else if (it->kind == A_KW && (it->op == K_quick_color || it->op == K_quick_colour)) {
             (void)bld_next_color(ev, &c);    /* quick_color: ignored, as POV-Ray at full quality */
         } else if (it->kind == A_BLOCK && it->op == K_pigment) {
-            RgPigment *q = bld_pigment(ev, it, p);
-            p = q;
+            bld_pigment_pattern_done(ev, p, owned);
+            p = bld_pigment(ev, it, p);
+            owned = 0;
         } else if (it->kind == A_KW && it->op == K_uv_mapping) {
             ev_error(ev, it->span, "uv_mapping is not supported yet");
+        } else if (bld_pigment_pattern_item(ev, &c, it, p, &owned)) {
+            continue;
         } else if ((it->kind == A_KW || it->kind == A_BLOCK)
                    && (bld_is_pattern_kw(it->op) || is_pattern_mod_kw(it->op))) {
             ev_error(ev, it->span, "pigment pattern '%s' is not supported yet", kw_name(it->op));
@@ -150,7 +160,9 @@ RgPigment *bld_pigment(Ev *ev, const Ast *block, const RgPigment *base)
             bld_unexpected(ev, it, "pigment");
         }
     }
+    bld_pigment_pattern_done(ev, p, owned);
     return p;
+#undef c
 }
 
 /* ---- finish ------------------------------------------------------------------------------- */
@@ -199,8 +211,11 @@ static void reflection_block(Ev *ev, const Ast *block, RgFinish *f)
         ev_error(ev, p ? p->span : block->span, "reflection {} needs a color or float first");
     RgColor a = rgb_only(bld_next_color(ev, &c));
     f->reflection_min = f->reflection_max = a;
-    if (bld_color_item(ev, ev_peek(ev, &c)))
+    int two = 0;
+    if (bld_color_item(ev, ev_peek(ev, &c))) {
         f->reflection_max = rgb_only(bld_next_color(ev, &c));
+        two = 1;
+    }
     const Ast *it;
     while ((it = ev_next(ev, &c))) {
         if (it->kind != A_KW) bld_unexpected(ev, it, "reflection");
@@ -212,6 +227,8 @@ static void reflection_block(Ev *ev, const Ast *block, RgFinish *f)
         default: bld_unexpected(ev, it, "reflection");
         }
     }
+    /* POV-Ray: one colour with fresnel is the maximum, the minimum is 0 */
+    if (!two && f->reflection_fresnel) f->reflection_min = (RgColor){0, 0, 0, 0, 0};
 }
 
 /* irid { Amount [thickness F] [turbulence F] } */
@@ -226,7 +243,6 @@ static void irid_block(Ev *ev, const Ast *block, RgFinish *f)
         else if (it->kind == A_KW && it->op == K_turbulence) f->irid_turbulence = ev_next_float(ev, &c);
         else bld_unexpected(ev, it, "irid");
     }
-    bld_warn_once(ev, BLD_WARN_IRID, block->span, "irid is not rendered yet (ignored)");
 }
 
 /* finish { [FINISH_IDENT] [FINISH_ITEMS...] } — items start from the base (the default
@@ -309,53 +325,48 @@ RgFinish *bld_finish_block(Ev *ev, const Ast *block, const RgFinish *base)
 
 /* ---- normal -------------------------------------------------------------------------------- */
 
-/* normal { [NORMAL_IDENT] [PATTERN [amount]] [modifiers] [TRANSFORMS] } — parsed (kind =
- * pattern keyword, amount) but not rendered yet: warns once. */
+/* normal { [NORMAL_IDENT] [PATTERN [amount]] [bump_size F] [accuracy F] [normal_map {}]
+ *          [slope_map {}] [modifiers] [TRANSFORMS] } — patterns through eval/bld_pattern.c */
 RgNormal *bld_normal(Ev *ev, const Ast *block, const RgNormal *base)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
+    return bld_normal_body(ev, &c, base);
+}
+
+RgNormal *bld_normal_body(Ev *ev, EvCursor *cp, const RgNormal *base)
+{
+#define c (*cp)
     Value v;
     if (bld_peek_value_of(ev, &c, V_NORMAL, &v)) base = v.u.nrm;
     RgNormal *n = bld_alloc(ev, sizeof *n);
     if (base) *n = *base;
     else if (bld_default_texture(ev)->normal) *n = *bld_default_texture(ev)->normal;
+    int owned = 0;
     const Ast *it;
     Xform xf;
     while ((it = ev_next(ev, &c))) {
+        if (it->kind == A_FUNCTION)
+            ev_error(ev, it->span, "normal pattern 'function' is not supported yet");
         if (bld_xform_item(ev, &c, it, &xf)) {
             bld_xf_apply(ev, &n->xf, &xf);
             continue;
         }
+        if (it->kind == A_BLOCK && it->op == K_normal) {
+            bld_normal_pattern_done(ev, n, owned);
+            n = bld_normal(ev, it, n);
+            owned = 0;
+            continue;
+        }
+        if (bld_normal_pattern_item(ev, &c, it, n, &owned)) continue;
         if ((it->kind == A_KW || it->kind == A_BLOCK)
-            && (bld_is_pattern_kw(it->op) || it->op == K_bump_size)) {
-            int amount_set = 0;
-            if (it->op != K_bump_size) n->kind = it->op;
-            const Ast *p;
-            while ((p = ev_peek(ev, &c)) && ev_is_expr(p)) {
-                ev_next(ev, &c);
-                Value a;
-                ev_eval(ev, p, &a);
-                if (a.kind == V_FLOAT && !amount_set) { n->amount = a.u.f; amount_set = 1; }
-            }
-            if (!amount_set && it->op != K_bump_size && !base) n->amount = 0.5;
-            continue;
-        }
-        if (it->kind == A_KW) {          /* pattern modifiers: operands parsed, ignored */
-            const Ast *p;
-            while ((p = ev_peek(ev, &c)) && ev_is_expr(p)) {
-                ev_next(ev, &c);
-                Value a;
-                ev_eval(ev, p, &a);
-            }
-            continue;
-        }
-        if (it->kind == A_BLOCK) continue;   /* maps, warps: parsed with the textures issue */
+            && (bld_is_pattern_kw(it->op) || is_pattern_mod_kw(it->op)))
+            ev_error(ev, it->span, "normal pattern '%s' is not supported yet", kw_name(it->op));
         bld_unexpected(ev, it, "normal");
     }
-    if (n->kind)
-        bld_warn_once(ev, BLD_WARN_NORMAL, block->span, "normal patterns are not rendered yet");
+    bld_normal_pattern_done(ev, n, owned);
     return n;
+#undef c
 }
 
 /* ---- texture ------------------------------------------------------------------------------- */

@@ -486,7 +486,7 @@ static void global_settings(Ev *ev, const Ast *block)
         case K_max_intersections: g->max_intersections = ev_next_float(ev, &c); break;
         case K_mm_per_unit: (void)ev_next_float(ev, &c); break;
         case K_hf_gray_16: (void)bld_opt_float(ev, &c, 1); break;
-        case K_irid_wavelength: (void)bld_next_color(ev, &c); break;
+        case K_irid_wavelength: g->irid_wavelength = bld_next_color(ev, &c); break;
         case K_charset: {
             const Ast *p = ev_next(ev, &c);
             if (!p || p->kind != A_KW || (p->op != K_ascii && p->op != K_utf8 && p->op != K_sys))

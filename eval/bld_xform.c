@@ -111,10 +111,7 @@ Xform *bld_transform_block(Ev *ev, const Ast *block)
 
 RgPigment *bld_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t)
 {
-    RgPigment *r = bld_alloc(ev, sizeof *r);
-    *r = *p;
-    bld_xf_apply(ev, &r->xf, t);
-    return r;
+    return bld_pattern_xf_pigment(ev, p, t);   /* with the sub-pigments of maps and lists */
 }
 
 RgNormal *bld_xf_normal(Ev *ev, const RgNormal *n, const Xform *t)

@@ -95,6 +95,7 @@ void ev_free(Ev *ev)
 {
     if (!ev) return;
     evs_free(ev);
+    ev_spill_free_all(ev);
     for (int i = 0; i < ev->core->nvcur; i++) free(ev->core->vcur[i]);
     free(ev->core->vcur);
     free(ev->core->inc);

@@ -4,6 +4,82 @@
 #include <math.h>
 #include "eval/evcore.h"
 
+/* When lv[] is full, its outer half moves to a heap block (a stack of them per cursor) and
+ * comes back when the cursor has run out of inner levels: recursion depth is then bounded by
+ * the macro depth limit, not by EV_CURSOR_DEPTH. */
+#define SPILL_N (EV_CURSOR_DEPTH / 2)
+#define LV_SIZE sizeof(((EvCursor *)0)->lv[0])
+#define SPILL_MAX_BLOCKS 256
+
+typedef struct EvSpill {
+    struct EvSpill *prev;       /* next outer block of the same cursor */
+    struct EvSpill *next_all;   /* EvCore.spill_all chain */
+    int nblocks;                /* blocks in this cursor's stack, this one included */
+    unsigned char lv[SPILL_N * LV_SIZE];
+} EvSpill;
+
+static void spill(Ev *ev, EvCursor *c)
+{
+    EvCore *core = ev->core;
+    EvSpill *prev = c->spill;
+    if (prev && prev->nblocks >= SPILL_MAX_BLOCKS) {
+        ev_trim_trail(ev);
+        ev_error(ev, c->block, "directives, includes and macro calls nested too deeply "
+                 "(more than %d levels)", SPILL_MAX_BLOCKS * SPILL_N);
+    }
+    EvSpill *b = core->spill_free;
+    if (b) core->spill_free = b->prev;
+    else {
+        b = malloc(sizeof *b);
+        if (!b) abort();
+        b->next_all = core->spill_all;
+        core->spill_all = b;
+    }
+    memcpy(b->lv, &c->lv[0], SPILL_N * LV_SIZE);
+    memmove(&c->lv[0], &c->lv[SPILL_N], (size_t)(c->depth - SPILL_N) * LV_SIZE);
+    c->depth -= SPILL_N;
+    b->prev = prev;
+    b->nblocks = prev ? prev->nblocks + 1 : 1;
+    c->spill = b;
+}
+
+/* c->depth == 0 and levels were spilled: bring the innermost block back. */
+static void unspill(Ev *ev, EvCursor *c)
+{
+    EvSpill *b = c->spill;
+    memcpy(&c->lv[0], b->lv, SPILL_N * LV_SIZE);
+    c->depth = SPILL_N;
+    c->spill = b->prev;
+    b->prev = ev->core->spill_free;
+    ev->core->spill_free = b;
+}
+
+void ev_spill_free_all(Ev *ev)
+{
+    for (EvSpill *b = ev->core->spill_all, *n; b; b = n) {
+        n = b->next_all;
+        free(b);
+    }
+    ev->core->spill_all = ev->core->spill_free = NULL;
+}
+
+int ev_cursor_has_level(const EvCursor *c, int mask)
+{
+    for (int i = c->depth - 1; i >= 0; i--) {
+        if (c->lv[i].kind == LV_INCLUDE) return 0;
+        if (mask & (1 << c->lv[i].kind)) return 1;
+    }
+    size_t off = (size_t)((const char *)&c->lv[0].kind - (const char *)&c->lv[0]);
+    for (const EvSpill *b = c->spill; b; b = b->prev)
+        for (int i = SPILL_N - 1; i >= 0; i--) {
+            int kind;
+            memcpy(&kind, b->lv + (size_t)i * LV_SIZE + off, sizeof kind);
+            if (kind == LV_INCLUDE) return 0;
+            if (mask & (1 << kind)) return 1;
+        }
+    return 0;
+}
+
 void ev_cursor_push(Ev *ev, EvCursor *c, const Ast *const *items, uint32_t n, int kind,
                     const Ast *node, int aux)
 {
@@ -11,12 +87,7 @@ void ev_cursor_push(Ev *ev, EvCursor *c, const Ast *const *items, uint32_t n, in
     while (c->depth > 0 && c->lv[c->depth - 1].kind == LV_LIST &&
            c->lv[c->depth - 1].i >= c->lv[c->depth - 1].n)
         c->depth--;
-    if (c->depth >= EV_CURSOR_DEPTH) {
-        ev_trim_trail(ev);
-        ev_error(ev, node ? node->span : c->block,
-                 "directives, includes and macro calls nested too deeply (more than %d levels)",
-                 EV_CURSOR_DEPTH);
-    }
+    if (c->depth >= EV_CURSOR_DEPTH) spill(ev, c);
     c->lv[c->depth].items = items;
     c->lv[c->depth].n = n;
     c->lv[c->depth].i = 0;
@@ -26,11 +97,17 @@ void ev_cursor_push(Ev *ev, EvCursor *c, const Ast *const *items, uint32_t n, in
     c->depth++;
 }
 
-void ev_cursor_init(Ev *ev, EvCursor *c, const Ast *b)
+void ev_cursor_start(EvCursor *c, Span block)
 {
     c->depth = 0;
-    c->block = b->span;
-    c->last = (Span){b->span.file, b->span.beg, b->span.beg};
+    c->spill = NULL;
+    c->block = block;
+    c->last = (Span){block.file, block.beg, block.beg};
+}
+
+void ev_cursor_init(Ev *ev, EvCursor *c, const Ast *b)
+{
+    ev_cursor_start(c, b->span);
     ev_cursor_push(ev, c, (const Ast *const *)b->kids, b->nkids, LV_LIST, NULL, 0);
 }
 
@@ -103,7 +180,11 @@ const Ast *ev_next(Ev *ev, EvCursor *c)
 {
     EvCore *core = ev->core;
     for (;;) {
-        if (c->depth == 0) { core->breaking = 0; return NULL; }
+        if (c->depth == 0) {
+            if (c->spill) { unspill(ev, c); continue; }
+            core->breaking = 0;
+            return NULL;
+        }
         int top = c->depth - 1;
         if (core->breaking || c->lv[top].i >= c->lv[top].n) { level_end(ev, c); continue; }
         const Ast *it = c->lv[top].items[c->lv[top].i++];
@@ -297,6 +378,7 @@ EvCursor *ev_vcursor_get(Ev *ev)
     if (!*slot && !(*slot = malloc(sizeof(EvCursor)))) abort();
     core->vdepth++;
     (*slot)->depth = 0;
+    (*slot)->spill = NULL;
     return *slot;
 }
 

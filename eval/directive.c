@@ -45,9 +45,7 @@ void ev_do_declare(Ev *ev, const Ast *n)
         goto assign;
     }
     EvCursor c;
-    c.depth = 0;
-    c.block = val->span;
-    c.last = val->span;
+    ev_cursor_start(&c, val->span);
     if (val->kind == A_LIST)
         ev_cursor_push(ev, &c, (const Ast *const *)val->kids, val->nkids, LV_LIST, NULL, 0);
     else
@@ -231,15 +229,10 @@ void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
     }
     case A_CASE: ev_error(ev, n->span, "#case, #range or #else outside #switch");
     case A_BREAK:
-        for (int i = c->depth - 1; i >= 0; i--) {
-            int k = c->lv[i].kind;
-            if (k == LV_WHILE || k == LV_FOR || k == LV_SWITCH || k == LV_MACRO) {
-                core->breaking = 1;
-                return;
-            }
-            if (k == LV_INCLUDE) break;
-        }
-        ev_error(ev, n->span, "#break outside a loop, #switch or macro");
+        if (!ev_cursor_has_level(c, 1 << LV_WHILE | 1 << LV_FOR | 1 << LV_SWITCH | 1 << LV_MACRO))
+            ev_error(ev, n->span, "#break outside a loop, #switch or macro");
+        core->breaking = 1;
+        return;
     case A_MACRO: {
         Sym *s = evs_define(ev, &core->frames[0], n->str);
         s->ref = NULL;
@@ -251,8 +244,8 @@ void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
     case A_INCLUDE: {
         uint32_t id;
         Ast *ast = ev_include_ast(ev, n, &id);
-        if (c->depth >= EV_CURSOR_DEPTH)
-            ev_error(ev, n->span, "include files nested too deeply");
+        if (diag_trail_depth(ev->diag) - core->trail_base > 200)
+            ev_error(ev, n->span, "include files nested too deeply (more than 200 levels)");
         diag_push_trail(ev->diag, n->span, "included from here");
         evs_push(ev, FR_INCLUDE);
         ev_cursor_push(ev, c, (const Ast *const *)ast->kids, ast->nkids, LV_INCLUDE, n, 0);

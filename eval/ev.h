@@ -81,7 +81,7 @@ void ev_warning(Ev *ev, Span at, const char *fmt, ...) __attribute__((format(pri
 void ev_eval(Ev *ev, const Ast *e, Value *out);
 double ev_float(Ev *ev, const Ast *e);         /* error unless a float (or 1-vector-like) */
 V3 ev_vector(Ev *ev, const Ast *e);            /* float f -> <f,f,f>; 2-vector -> <x,y,0> */
-RgColor ev_color(Ev *ev, const Ast *e);        /* float f -> rgb f (f = t = 0); vectors by count */
+RgColor ev_color(Ev *ev, const Ast *e);        /* float f -> all five components f (POV-Ray: see-through); vectors by count */
 int ev_bool(Ev *ev, const Ast *e);
 const char *ev_string(Ev *ev, const Ast *e);   /* NUL-terminated, arena */
 /* Whether an item is an expression (as opposed to A_KW, A_BLOCK, A_BRACKET, A_SEMI or a
@@ -108,6 +108,8 @@ typedef struct EvCursor {
     } lv[EV_CURSOR_DEPTH];
     Span last;             /* span of the last item returned (for "expected ..." errors) */
     Span block;            /* the whole block, for errors at its end */
+    void *spill;           /* core-private: outer levels moved out when lv[] is full (deep
+                            * recursion); set by ev_cursor_init */
 } EvCursor;
 
 void ev_cursor_init(Ev *ev, EvCursor *c, const Ast *block_or_list);  /* iterates its kids */

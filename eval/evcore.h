@@ -70,6 +70,8 @@ struct EvCore {
                                  * and directives inside expressions), by nesting depth, so deep
                                  * recursion does not eat the C stack */
     int nvcur, vdepth;
+    struct EvSpill *spill_free; /* spilled cursor level blocks for reuse */
+    struct EvSpill *spill_all;  /* every block made (freed by ev_free) */
     int any_deprecated;         /* some symbol was declared deprecated */
     int trail_base;             /* diag trail depth when the current ev_run_* started */
     Sym **graveyard;            /* #undef'd symbols (a reference may still point into one) */
@@ -148,5 +150,9 @@ void ev_vcursor_put(Ev *ev);        /* vdepth-- */
 enum { LV_LIST, LV_WHILE, LV_FOR, LV_SWITCH, LV_MACRO, LV_INCLUDE };
 void ev_cursor_push(Ev *ev, EvCursor *c, const Ast *const *items, uint32_t n, int kind,
                     const Ast *node, int aux);
+void ev_cursor_start(EvCursor *c, Span block);       /* an empty cursor (no levels) */
+int ev_cursor_has_level(const EvCursor *c, int kind_mask);   /* 1 << LV_* bits, innermost
+                                                              * first, up to an LV_INCLUDE */
+void ev_spill_free_all(Ev *ev);
 
 #endif

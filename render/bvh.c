@@ -3,6 +3,9 @@
 #include <string.h>
 #include <math.h>
 #include "render/bvh.h"
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #define NBINS 16
 #define MAX_LEAF 4
@@ -255,7 +258,40 @@ void rt_bvh_free(RtBvh *b)
 }
 
 /* Per-ray slab data: the near/far corner of each axis chosen once by the direction's sign. */
-typedef struct SlabRay { double o[3], inv[3]; int near[3], far[3]; } SlabRay;
+typedef struct SlabRay {
+    double o[3], inv[3];
+    int near[3], far[3];
+#ifdef __SSE2__
+    __m128d oxy, ixy, ozz, izz;     /* the same values packed for slab2 */
+#endif
+} SlabRay;
+
+#ifdef __SSE2__
+/* slab() computed two lanes at a time: the same six products (bb - o) * inv, and per axis the
+ * smaller / larger of the two as near / far, which is what the sign choice in slab() picks
+ * (lo <= hi and the rounding of (x - o) * inv is monotone in x). The maxima / minima of the
+ * candidates do not depend on their order: no NaN can occur (inv is finite and non-zero, see
+ * rt_bvh_traverse). Returns the same value as slab(). */
+static inline double slab2(const RtBvhNode *n, const SlabRay *r, double tmin, double tmax)
+{
+    __m128 v0 = _mm_loadu_ps(&n->bb[0]);                /* lx ly lz hx */
+    __m128 v1 = _mm_loadu_ps(&n->bb[2]);                /* lz hx hy hz */
+    __m128d lxy = _mm_cvtps_pd(v0);
+    __m128d hxy = _mm_cvtps_pd(_mm_shuffle_ps(v1, v1, _MM_SHUFFLE(3, 3, 2, 1)));
+    __m128d lhz = _mm_cvtps_pd(_mm_shuffle_ps(v1, v1, _MM_SHUFFLE(3, 3, 3, 0)));
+    __m128d a = _mm_mul_pd(_mm_sub_pd(lxy, r->oxy), r->ixy);
+    __m128d b = _mm_mul_pd(_mm_sub_pd(hxy, r->oxy), r->ixy);
+    __m128d z = _mm_mul_pd(_mm_sub_pd(lhz, r->ozz), r->izz);   /* t_lo_z, t_hi_z */
+    __m128d zs = _mm_shuffle_pd(z, z, 1);
+    __m128d nxy = _mm_min_pd(a, b), fxy = _mm_max_pd(a, b);
+    __m128d nz = _mm_min_sd(z, zs), fz = _mm_max_sd(z, zs);
+    __m128d n2 = _mm_max_pd(nxy, _mm_unpacklo_pd(nz, _mm_set_sd(tmin)));
+    __m128d f2 = _mm_min_pd(fxy, _mm_unpacklo_pd(fz, _mm_set_sd(tmax)));
+    double t0 = _mm_cvtsd_f64(_mm_max_sd(n2, _mm_unpackhi_pd(n2, n2)));
+    double t1 = _mm_cvtsd_f64(_mm_min_sd(f2, _mm_unpackhi_pd(f2, f2)));
+    return t0 <= t1 ? t0 : HUGE_VAL;
+}
+#endif
 
 /* Returns the entry distance, or HUGE_VAL on a miss. */
 static inline double slab(const RtBvhNode *n, const SlabRay *r, double tmin, double tmax)
@@ -272,28 +308,20 @@ static inline double slab(const RtBvhNode *n, const SlabRay *r, double tmin, dou
     return t0 <= t1 ? t0 : HUGE_VAL;
 }
 
-uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
-                         RtBvhLeafFn fn, void *ctx)
+static inline uint64_t walk(const RtBvh *b, const SlabRay *srp, double tmin, double *tmax,
+                            RtBvhLeafFn fn, void *ctx, const int packed)
 {
-    if (b->nnodes == 0)
-        return 0;
-    SlabRay sr;
-    double org[3] = {o.x, o.y, o.z};
-    double dir[3] = {d.x, d.y, d.z};
-    for (int i = 0; i < 3; i++) {
-        double v = dir[i];
-        if (v == 0.0) v = 1e-300;            /* keeps 0 * inf out of the slab test */
-        sr.o[i] = org[i];
-        sr.inv[i] = 1.0 / v;
-        sr.near[i] = v >= 0 ? i : 3 + i;
-        sr.far[i] = v >= 0 ? 3 + i : i;
-    }
+#ifdef __SSE2__
+#define SLAB(nd) (packed ? slab2((nd), srp, tmin, *tmax) : slab((nd), srp, tmin, *tmax))
+#else
+#define SLAB(nd) slab((nd), srp, tmin, *tmax)
+#endif
     const RtBvhNode *nodes = b->nodes;
     uint32_t stack[128];
     double stack_t[128];
     int sp = 0;
     uint64_t visits = 1;
-    if (slab(&nodes[0], &sr, tmin, *tmax) == HUGE_VAL)
+    if (SLAB(&nodes[0]) == HUGE_VAL)
         return visits;
     uint32_t cur = 0;
     for (;;) {
@@ -303,8 +331,8 @@ uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
                 fn(ctx, b->order[n->idx + i], tmax);
         } else {
             uint32_t l = n->idx, r = n->idx + 1;
-            double tl = slab(&nodes[l], &sr, tmin, *tmax);
-            double tr = slab(&nodes[r], &sr, tmin, *tmax);
+            double tl = SLAB(&nodes[l]);
+            double tr = SLAB(&nodes[r]);
             visits += 2;
             if (tl != HUGE_VAL) {
                 if (tr != HUGE_VAL) {
@@ -329,6 +357,40 @@ uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
         }
         cur = stack[sp];
     }
+#undef SLAB
+}
+
+uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
+                         RtBvhLeafFn fn, void *ctx)
+{
+    if (b->nnodes == 0)
+        return 0;
+    SlabRay sr;
+    double org[3] = {o.x, o.y, o.z};
+    double dir[3] = {d.x, d.y, d.z};
+    for (int i = 0; i < 3; i++) {
+        double v = dir[i];
+        if (v == 0.0) v = 1e-300;            /* keeps 0 * inf out of the slab test */
+        sr.o[i] = org[i];
+        sr.inv[i] = 1.0 / v;
+        sr.near[i] = v >= 0 ? i : 3 + i;
+        sr.far[i] = v >= 0 ? 3 + i : i;
+    }
+#ifdef __SSE2__
+    /* the packed test needs finite, non-zero 1/v on every axis (no 0 * inf): otherwise the
+     * scalar one, whose comparisons settle NaNs in their own way */
+    bool ok = isfinite(sr.o[0]) && isfinite(sr.o[1]) && isfinite(sr.o[2]) &&
+              isfinite(sr.inv[0]) && isfinite(sr.inv[1]) && isfinite(sr.inv[2]) &&
+              sr.inv[0] != 0.0 && sr.inv[1] != 0.0 && sr.inv[2] != 0.0;
+    if (ok) {
+        sr.oxy = _mm_set_pd(sr.o[1], sr.o[0]);
+        sr.ixy = _mm_set_pd(sr.inv[1], sr.inv[0]);
+        sr.ozz = _mm_set1_pd(sr.o[2]);
+        sr.izz = _mm_set1_pd(sr.inv[2]);
+        return walk(b, &sr, tmin, tmax, fn, ctx, 1);
+    }
+#endif
+    return walk(b, &sr, tmin, tmax, fn, ctx, 0);
 }
 
 static inline bool contains(const RtBvhNode *n, const double p[3])

@@ -41,7 +41,7 @@ typedef struct ImgModule {
     ImgWriteFn write;       /* all three set, or all NULL with error[] saying why */
     ImgReadFn read;
     ImgCompareFn compare;
-    char error[1024];
+    char error[1200];
 } ImgModule;
 
 static pthread_mutex_t img_lock = PTHREAD_MUTEX_INITIALIZER;
@@ -62,7 +62,7 @@ static void *try_open(const char *path, char *why, size_t whylen)
     void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
         const char *e = dlerror();
-        snprintf(why, whylen, "%s", e ? e : path);
+        snprintf(why, whylen, "%s", e ? e : "cannot load it");
     }
     return h;
 }
@@ -70,7 +70,7 @@ static void *try_open(const char *path, char *why, size_t whylen)
 /* Finds and opens the module: fills m (entry points, or the reason it failed). */
 static void load_module(ImgModule *m)
 {
-    char why[sizeof m->error] = "";
+    char why[1024] = "";
     void *h = NULL;
     const char *env = getenv("PRT_OIIO_MODULE");
     if (env && *env) {
@@ -106,12 +106,13 @@ static void load_module(ImgModule *m)
         }
     }
     if (h) {
+        dlerror();
         m->write = (ImgWriteFn)dlsym(h, "prt_oiio_write");
-        m->read = (ImgReadFn)dlsym(h, "prt_oiio_read");
-        m->compare = (ImgCompareFn)dlsym(h, "prt_oiio_compare");
-        if (m->write && m->read && m->compare)
+        m->read = m->write ? (ImgReadFn)dlsym(h, "prt_oiio_read") : NULL;
+        m->compare = m->read ? (ImgCompareFn)dlsym(h, "prt_oiio_compare") : NULL;
+        if (m->compare)
             return;
-        const char *e = dlerror();
+        const char *e = dlerror();     /* about the first entry point that is missing */
         snprintf(why, sizeof why, "%s", e ? e : "not a prt image module");
         m->write = NULL;
         m->read = NULL;

@@ -1,5 +1,6 @@
 /* shade.c — POV-Ray 3.7's finish model: layers, ambient/emission, diffuse, phong, specular, metallic, reflection, refraction. */
 #include "render/trace.h"
+#include "render/pattern.h"
 #include "render/tolerance.h"
 #include "render/noise.h"
 
@@ -354,7 +355,11 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
 
     for (const RgTexture *ly = tex; ly && trans > c->adc_bailout && nlayers < RT_MAX_LAYERS;
          ly = ly->next_layer) {
-        V3 n = rawn;        /* normal perturbation: textures issue */
+        V3 n = rawn;
+        if (ly->normal && ly->normal->pattern) {     /* POV's Perturb_Normal, per layer */
+            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d};
+            n = rt_normal_perturb(ly->normal, hit->p, rawn, &nctx);
+        }
         if (nlayers == 0)
             top_n = n;
         const RgFinish *f = ly->finish;

@@ -328,31 +328,38 @@ static inline double wtri(const WRay *r, const float *pa, const float *pb, const
     return tt / det;
 }
 
-int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, double *tout)
+/* The k (<= RT_SH_MAX_ROOTS) nearest hits with tmin < t < tmax, sorted; returns how many. */
+static int mesh_hits(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, int k, RtRoot *out)
 {
-    if (!m->nnodes) return -1;
+    if (!m->nnodes) return 0;
     WRay r;
     wray_init(&r, o, d);
     const RtMeshNode *nodes = m->nodes;
     uint32_t stack[STACK];
     double stack_t[STACK];
-    int sp = 0, found = -1;
-    if (wslab(&nodes[0], &r, tmin, tmax) == HUGE_VAL) return -1;
+    int sp = 0, n = 0;
+    double lim = tmax;                 /* hits beyond this cannot enter the list */
+    if (wslab(&nodes[0], &r, tmin, lim) == HUGE_VAL) return 0;
     uint32_t cur = 0;
     for (;;) {
-        const RtMeshNode *n = &nodes[cur];
-        if (n->count) {
-            for (uint32_t i = n->idx, e = n->idx + n->count; i < e; i++) {
+        const RtMeshNode *nd = &nodes[cur];
+        if (nd->count) {
+            for (uint32_t i = nd->idx, e = nd->idx + nd->count; i < e; i++) {
                 const uint32_t *f = m->f[i];
                 double t = wtri(&r, m->v[f[0]], m->v[f[1]], m->v[f[2]]);
-                if (t > tmin && t < tmax) { tmax = t; found = (int)i; }
+                if (!(t > tmin && t < lim)) continue;
+                int j = n < k ? n++ : k - 1;           /* insertion into the sorted list */
+                while (j > 0 && out[j - 1].t > t) { out[j] = out[j - 1]; j--; }
+                out[j].t = t;
+                out[j].sub = (int)i;
+                if (n == k) lim = out[k - 1].t;
             }
         } else {
-            uint32_t l = n->idx, rr = n->idx + 1;
-            double tl = wslab(&nodes[l], &r, tmin, tmax), tr = wslab(&nodes[rr], &r, tmin, tmax);
+            uint32_t l = nd->idx, rr = nd->idx + 1;
+            double tl = wslab(&nodes[l], &r, tmin, lim), tr = wslab(&nodes[rr], &r, tmin, lim);
             if (tl != HUGE_VAL) {
                 if (tr != HUGE_VAL) {
-                    if (tr < tl) { uint32_t s = l; l = rr; rr = s; double st = tl; tl = tr; tr = st; }
+                    if (tr < tl) { uint32_t sw = l; l = rr; rr = sw; double st = tl; tl = tr; tr = st; }
                     if (sp < STACK) { stack[sp] = rr; stack_t[sp] = tr; sp++; }
                 }
                 cur = l;
@@ -361,15 +368,20 @@ int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, doubl
             if (tr != HUGE_VAL) { cur = rr; continue; }
         }
         for (;;) {
-            if (sp == 0) {
-                if (found >= 0) *tout = tmax;
-                return found;
-            }
+            if (sp == 0) return n;
             sp--;
-            if (stack_t[sp] <= tmax) break;
+            if (stack_t[sp] <= lim) break;
         }
         cur = stack[sp];
     }
+}
+
+int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, double *tout)
+{
+    RtRoot h;
+    if (!mesh_hits(m, o, d, tmin, tmax, 1, &h)) return -1;
+    *tout = h.t;
+    return h.sub;
 }
 
 int rt_mesh_count(const RtMesh *m, V3 o, V3 d, double tmin)
@@ -418,14 +430,13 @@ V3 rt_mesh_normal(const RtMesh *m, uint32_t face, V3 p)
 
 /* ---- shape operations ---------------------------------------------------------------------- */
 
+/* A mesh with an inside_vector is a solid that CSG may cut: it reports its RT_SH_MAX_ROOTS
+ * nearest crossings (CSG keeps the ones inside/outside the other operands); an open mesh only
+ * its nearest hit (all a nearest-hit query needs, and the cheapest traversal). */
 static int mesh_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
-    double t;
-    int f = rt_mesh_nearest(o->u.mesh.m, ro, rd, tmin, tmax, &t);
-    if (f < 0) return 0;
-    out[0].t = t;
-    out[0].sub = f;
-    return 1;
+    const RtMesh *m = o->u.mesh.m;
+    return mesh_hits(m, ro, rd, tmin, tmax, m->has_inside ? RT_SH_MAX_ROOTS : 1, out);
 }
 
 static V3 mesh_normal(const RgObject *o, V3 p, int sub)

@@ -209,7 +209,7 @@ int main(int argc, char **argv)
 {
     static const char *const files[] = {
         "objects.test", "modifiers.test", "csg.test", "materials.test", "camera.test",
-        "lights.test", "scene.test", "errors.test", "includes.test",
+        "lights.test", "scene.test", "errors.test", "includes.test", "textures.test",
 #ifdef PRT_WITH_MESH
         "mesh.test",          /* meshes are built by eval/bld_mesh.c (render/mesh.am) */
 #endif

@@ -1,9 +1,10 @@
-/* img_test.c — checks render/img.cpp: write/read round trips, rounding, temp+rename, compare. */
+/* img_test.c — checks img.h through the module prt-oiio.so: round trips, rounding, temp+rename, compare, load errors. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <dirent.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include "render/img.h"
 
@@ -24,6 +25,42 @@ static int count_entries(const char *dir)
     return n;
 }
 
+/* In a child process (the module is loaded once per process): with PRT_OIIO_MODULE naming a
+ * missing file every call fails with the loader's reason; returns 1 when it does. */
+static int missing_module_fails(const char *dir)
+{
+    pid_t pid = fork();
+    if (pid < 0)
+        return 0;
+    if (pid == 0) {
+        char mod[512], want[1024], err[1024] = "", path[600];
+        snprintf(mod, sizeof mod, "%s/missing/prt-oiio.so", dir);
+        snprintf(want, sizeof want, "cannot load the image module prt-oiio.so: %s: cannot open "
+                 "shared object file: No such file or directory", mod);
+        setenv("PRT_OIIO_MODULE", mod, 1);
+        img_preload();
+        img_preload_wait();
+        float px[3] = {1, 0, 0};
+        ImgBuf one = {1, 1, 3, px}, r;
+        ImgDiff d;
+        snprintf(path, sizeof path, "%s/m.png", dir);
+        int ok = img_write(path, &one, err, sizeof err) == -1 && !strcmp(err, want);
+        if (!ok)
+            fprintf(stderr, "write: got '%s'\nwant '%s'\n", err, want);
+        err[0] = '\0';
+        ok = ok && img_read(path, &r, err, sizeof err) == -1 && !strcmp(err, want) && !r.pix;
+        err[0] = '\0';
+        ok = ok && img_compare(&one, &one, 0.04, &d, NULL, err, sizeof err) == -1 &&
+             !strcmp(err, want);
+        ok = ok && access(path, F_OK) != 0;
+        _exit(ok ? 0 : 1);
+    }
+    int st;
+    if (waitpid(pid, &st, 0) != pid)
+        return 0;
+    return WIFEXITED(st) && WEXITSTATUS(st) == 0;
+}
+
 int main(void)
 {
     char dir[] = "/tmp/prt-img-test-XXXXXX";
@@ -32,6 +69,11 @@ int main(void)
         perror("mkdtemp");
         return 1;
     }
+    CHECK(missing_module_fails(dir));
+    /* the module (prt-oiio.so in the build tree, two levels above this program) loads on a
+     * thread while the test goes on; a second preload is harmless */
+    img_preload();
+    img_preload();
     enum { W = 7, H = 5 };
     float pix[W * H * 4];
     for (int i = 0; i < W * H; i++) {
