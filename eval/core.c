@@ -77,6 +77,7 @@ Ev *ev_new(SrcSet *src, Diag *diag, const EvOptions *opt)
     ev->scene = arena_alloc(ev->arena, sizeof(RgScene));
     ev->scene->arena = ev->arena;
     ev->scene->globals.version = 3.7;
+    ev->scene->globals.version_missing = 1;   /* until a #version runs (POV: legacy gamma) */
     ev->core = calloc(1, sizeof(EvCore));
     if (!ev->core) abort();
     evs_init(ev);

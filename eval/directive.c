@@ -251,7 +251,10 @@ void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
         ev_cursor_push(ev, c, (const Ast *const *)ast->kids, ast->nkids, LV_INCLUDE, n, 0);
         return;
     }
-    case A_VERSION: ev->scene->globals.version = ev_float(ev, n->kids[0]); return;
+    case A_VERSION:
+        ev->scene->globals.version = ev_float(ev, n->kids[0]);
+        ev->scene->globals.version_missing = 0;   /* one anywhere counts, even in an include */
+        return;
     case A_MESSAGE: message(ev, n); return;
     case A_DEFAULT: bld_default(ev, n); return;
     case A_DIRECTIVE:
