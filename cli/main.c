@@ -12,8 +12,9 @@ int main(int argc, char **argv)
 {
     if (argc >= 2 && (!strcmp(argv[1], "-i") || !strcmp(argv[1], "repl")))
         return repl_main(argc - 1, argv + 1);   /* the REPL (cli/repl.c) */
-    if (cli_signature_requested(argc, argv))
-        return cli_signature_main(argc, argv);  /* --signature (cli/signature.c) */
+    if (cli_signature_requested(argc, argv))    /* --signature (cli/signature.c) */
+        return cli_signature_requested(argc, argv) == 2 ? cli_signature_compare_main(argc, argv)
+                                                        : cli_signature_main(argc, argv);
     CliOptions o;
     cli_options_init(&o);
     int rc = cli_parse_args(&o, argc, argv);

@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -75,6 +76,26 @@ static int usage(const char *where, const char *fmt, ...)
     va_end(ap);
     fputc('\n', stderr);
     return 2;
+}
+
+/* An option's text value (a file name, a program), which must not be empty: what it needs
+ * ("a file name") and the option's name are for the message. */
+static int set_text(char **dst, const char *v, const char *what, const char *name,
+                    const char *where)
+{
+    if (!*v)
+        return usage(where, "option '%s' needs %s", name, what);
+    set_str(dst, v);
+    return 0;
+}
+
+/* +L, -I: one more include directory. */
+static int add_dir_option(CliOptions *o, const char *dir, const char *name, const char *where)
+{
+    if (!*dir)
+        return usage(where, "option '%s' needs a directory", name);
+    add_include_dir(o, dir);
+    return 0;
 }
 
 /* Whole-string numbers; leading/trailing blanks allowed (INI values), nothing else. */
@@ -270,12 +291,96 @@ char *cli_scene_path(const char *input)
     return xstrdup(input);
 }
 
+/* ---- numeric values ------------------------------------------------------------------------ */
+
+/* The numeric options: +switches, INI settings and long options name these directly. */
+typedef enum NumId {
+    N_WIDTH, N_HEIGHT, N_AA_THRESH, N_AA_METHOD, N_AA_GAMMA, N_AA_DEPTH, N_JITTER_AMOUNT,
+    N_THREADS, N_QUALITY, N_CLOCK, N_INIT_FRAME, N_FINAL_FRAME, N_INIT_CLOCK, N_FINAL_CLOCK,
+    N_SR, N_ER, N_SC, N_EC, N_BITS,
+    N_LONG_THREADS,     /* --threads also takes 0 (one per core) */
+    N_MIN_PSNR, N_MAX_OFF,
+    N_COUNT
+} NumId;
+
+typedef struct NumSpec {
+    size_t off;         /* of the int or double field in CliOptions */
+    int is_int;
+    double lo, hi;      /* the values accepted */
+} NumSpec;
+
+#define INT_FIELD(f, lo, hi) {offsetof(CliOptions, f), 1, lo, hi}
+#define DBL_FIELD(f, lo, hi) {offsetof(CliOptions, f), 0, lo, hi}
+
+static const NumSpec nums[N_COUNT] = {
+    [N_WIDTH] = INT_FIELD(width, 1, 65536),
+    [N_HEIGHT] = INT_FIELD(height, 1, 65536),
+    [N_AA_THRESH] = DBL_FIELD(aa_threshold, 0.0, 3.0),
+    [N_AA_METHOD] = INT_FIELD(aa_method, 1, 2),
+    [N_AA_GAMMA] = DBL_FIELD(aa_gamma, 0.01, 100.0),
+    [N_AA_DEPTH] = INT_FIELD(aa_depth, 1, 9),
+    [N_JITTER_AMOUNT] = DBL_FIELD(jitter_amount, 0.0, 1.0),
+    [N_THREADS] = INT_FIELD(threads, 1, 1024),
+    [N_QUALITY] = INT_FIELD(quality, 0, 11),
+    [N_CLOCK] = DBL_FIELD(clock, -1e300, 1e300),
+    [N_INIT_FRAME] = INT_FIELD(initial_frame, -1000000000, 1000000000),
+    [N_FINAL_FRAME] = INT_FIELD(final_frame, -1000000000, 1000000000),
+    [N_INIT_CLOCK] = DBL_FIELD(initial_clock, -1e300, 1e300),
+    [N_FINAL_CLOCK] = DBL_FIELD(final_clock, -1e300, 1e300),
+    [N_SR] = DBL_FIELD(start_row, 0.0, 1e9),
+    [N_ER] = DBL_FIELD(end_row, 0.0, 1e9),
+    [N_SC] = DBL_FIELD(start_col, 0.0, 1e9),
+    [N_EC] = DBL_FIELD(end_col, 0.0, 1e9),
+    [N_BITS] = INT_FIELD(bits, 5, 16),
+    [N_LONG_THREADS] = INT_FIELD(threads, 0, 1024),
+    [N_MIN_PSNR] = DBL_FIELD(min_psnr, -1e9, 1e9),
+    [N_MAX_OFF] = DBL_FIELD(max_off, 0.0, 1.0),
+};
+
+/* How messages name the option a number was given to. */
+typedef enum NameStyle {
+    IN_SWITCH,          /* "bad number in option '+W6x'" */
+    IN_SETTING,         /* "bad number in 'Width=6x'" */
+    IN_LONG             /* "bad number '6x' for option '--width'" */
+} NameStyle;
+
+static const char *const style_phrase[] = {"in option ", "in ", "for option "};
+
+/* Stores the number v in option id, checking its range; name is the switch, the setting's
+ * text or the long option, quoted in messages. */
+static int set_num(CliOptions *o, NumId id, const char *v, NameStyle style, const char *name,
+                   const char *where)
+{
+    const NumSpec *s = &nums[id];
+    const char *in = style_phrase[style];
+    char *field = (char *)o + s->off;
+    int ix = 0;
+    double dx = 0.0;
+    if (s->is_int ? parse_int(v, &ix) != 0 : parse_double(v, &dx) != 0) {
+        if (style == IN_LONG)
+            return usage(where, "bad number '%s' for option '%s'", v, name);
+        return usage(where, "bad number %s'%s'", in, name);
+    }
+    if (s->is_int) {
+        if (ix < s->lo || ix > s->hi)
+            return usage(where, "value out of range %s'%s' (%d to %d)", in, name, (int)s->lo,
+                         (int)s->hi);
+        memcpy(field, &ix, sizeof ix);
+    } else {
+        if (dx < s->lo || dx > s->hi)
+            return usage(where, "value out of range %s'%s' (%g to %g)", in, name, s->lo, s->hi);
+        memcpy(field, &dx, sizeof dx);
+    }
+    return 0;
+}
+
 /* ---- POV-Ray switches ----------------------------------------------------------------------- */
 
+/* What a switch does when it is not one of the NumId numbers. */
 typedef enum SwKind {
-    SW_WIDTH, SW_HEIGHT, SW_AA, SW_AA_METHOD, SW_AA_GAMMA, SW_AA_DEPTH, SW_JITTER, SW_LIBPATH,
-    SW_INPUT, SW_OUTPUT, SW_DISPLAY, SW_VERBOSE, SW_FILETYPE, SW_THREADS, SW_ALPHA, SW_QUALITY,
-    SW_CLOCK, SW_KFI, SW_KFF, SW_KI, SW_KF, SW_SR, SW_ER, SW_SC, SW_EC,
+    SW_AA = N_COUNT,    /* +A[threshold] */
+    SW_JITTER,          /* +J[amount] */
+    SW_LIBPATH, SW_INPUT, SW_OUTPUT, SW_DISPLAY, SW_VERBOSE, SW_FILETYPE, SW_ALPHA,
     SW_IGNORE,          /* accepted with anything after it, ignored */
     SW_IGNORE_NUM,      /* accepted with an optional number, ignored */
     SW_HEADER,          /* +HI: accepted with a warning */
@@ -284,17 +389,17 @@ typedef enum SwKind {
 
 typedef struct SwDef {
     const char *name;
-    SwKind kind;
+    int kind;           /* a NumId (+W640 sets the number) or a SwKind */
 } SwDef;
 
 /* Longest name wins, so "AM" beats "A" and "HI" beats "H". */
 static const SwDef switches[] = {
-    {"W", SW_WIDTH}, {"H", SW_HEIGHT}, {"A", SW_AA}, {"AM", SW_AA_METHOD}, {"AG", SW_AA_GAMMA},
-    {"R", SW_AA_DEPTH}, {"J", SW_JITTER}, {"L", SW_LIBPATH}, {"I", SW_INPUT}, {"O", SW_OUTPUT},
-    {"D", SW_DISPLAY}, {"V", SW_VERBOSE}, {"F", SW_FILETYPE}, {"WT", SW_THREADS},
-    {"UA", SW_ALPHA}, {"Q", SW_QUALITY}, {"K", SW_CLOCK}, {"KFI", SW_KFI}, {"KFF", SW_KFF},
-    {"KI", SW_KI}, {"KF", SW_KF}, {"SR", SW_SR}, {"ER", SW_ER}, {"SC", SW_SC}, {"EC", SW_EC},
-    {"HI", SW_HEADER}, {"?", SW_HELP},
+    {"W", N_WIDTH}, {"H", N_HEIGHT}, {"A", SW_AA}, {"AM", N_AA_METHOD}, {"AG", N_AA_GAMMA},
+    {"R", N_AA_DEPTH}, {"J", SW_JITTER}, {"L", SW_LIBPATH}, {"I", SW_INPUT}, {"O", SW_OUTPUT},
+    {"D", SW_DISPLAY}, {"V", SW_VERBOSE}, {"F", SW_FILETYPE}, {"WT", N_THREADS},
+    {"UA", SW_ALPHA}, {"Q", N_QUALITY}, {"K", N_CLOCK}, {"KFI", N_INIT_FRAME},
+    {"KFF", N_FINAL_FRAME}, {"KI", N_INIT_CLOCK}, {"KF", N_FINAL_CLOCK}, {"SR", N_SR},
+    {"ER", N_ER}, {"SC", N_SC}, {"EC", N_EC}, {"HI", SW_HEADER}, {"?", SW_HELP},
     /* accepted and ignored: streams, bounding, display, animation and radiosity details */
     {"GA", SW_IGNORE}, {"GD", SW_IGNORE}, {"GF", SW_IGNORE}, {"GR", SW_IGNORE}, {"GS", SW_IGNORE},
     {"GW", SW_IGNORE}, {"GP", SW_IGNORE}, {"GI", SW_IGNORE}, {"TH", SW_IGNORE},
@@ -320,29 +425,6 @@ static const SwDef *find_switch(const char *body)
     return best;
 }
 
-static int sw_int(const char *arg, const char *v, int lo, int hi, int *out, const char *where)
-{
-    int x;
-    if (parse_int(v, &x) != 0)
-        return usage(where, "bad number in option '%s'", arg);
-    if (x < lo || x > hi)
-        return usage(where, "value out of range in option '%s' (%d to %d)", arg, lo, hi);
-    *out = x;
-    return 0;
-}
-
-static int sw_double(const char *arg, const char *v, double lo, double hi, double *out,
-                     const char *where)
-{
-    double x;
-    if (parse_double(v, &x) != 0)
-        return usage(where, "bad number in option '%s'", arg);
-    if (x < lo || x > hi)
-        return usage(where, "value out of range in option '%s' (%g to %g)", arg, lo, hi);
-    *out = x;
-    return 0;
-}
-
 static int file_type(CliOptions *o, const char *arg, const char *v, int on, const char *where)
 {
     static const char letters[] = "NTCPEHJBS";
@@ -352,7 +434,7 @@ static int file_type(CliOptions *o, const char *arg, const char *v, int on, cons
     o->out_type = t;
     o->output_to_file = on;
     if (v[1])
-        return sw_int(arg, v + 1, 5, 16, &o->bits, where);
+        return set_num(o, N_BITS, v + 1, IN_SWITCH, arg, where);
     return 0;
 }
 
@@ -364,38 +446,18 @@ int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
     if (!d || !*body)
         return usage(where, "unknown option '%s'", arg);
     const char *v = body + strlen(d->name);
-    switch (d->kind) {
-    case SW_WIDTH:
-        return sw_int(arg, v, 1, 65536, &o->width, where);
-    case SW_HEIGHT:
-        return sw_int(arg, v, 1, 65536, &o->height, where);
+    if (d->kind < N_COUNT)
+        return set_num(o, (NumId)d->kind, v, IN_SWITCH, arg, where);
+    switch ((SwKind)d->kind) {
     case SW_AA:
         o->antialias = on;
-        return *v ? sw_double(arg, v, 0.0, 3.0, &o->aa_threshold, where) : 0;
-    case SW_AA_METHOD:
-        return sw_int(arg, v, 1, 2, &o->aa_method, where);
-    case SW_AA_GAMMA:
-        return sw_double(arg, v, 0.01, 100.0, &o->aa_gamma, where);
-    case SW_AA_DEPTH:
-        return sw_int(arg, v, 1, 9, &o->aa_depth, where);
+        return *v ? set_num(o, N_AA_THRESH, v, IN_SWITCH, arg, where) : 0;
     case SW_JITTER:
         o->jitter = on;
-        return *v ? sw_double(arg, v, 0.0, 1.0, &o->jitter_amount, where) : 0;
-    case SW_LIBPATH:
-        if (!*v)
-            return usage(where, "option '%s' needs a directory", arg);
-        add_include_dir(o, v);
-        return 0;
-    case SW_INPUT:
-        if (!*v)
-            return usage(where, "option '%s' needs a file name", arg);
-        set_str(&o->input, v);
-        return 0;
-    case SW_OUTPUT:
-        if (!*v)
-            return usage(where, "option '%s' needs a file name", arg);
-        set_str(&o->output, v);
-        return 0;
+        return *v ? set_num(o, N_JITTER_AMOUNT, v, IN_SWITCH, arg, where) : 0;
+    case SW_LIBPATH: return add_dir_option(o, v, arg, where);
+    case SW_INPUT: return set_text(&o->input, v, "a file name", arg, where);
+    case SW_OUTPUT: return set_text(&o->output, v, "a file name", arg, where);
     case SW_DISPLAY:
         o->display = on;
         return 0;
@@ -410,33 +472,11 @@ int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
             return 0;
         }
         return file_type(o, arg, v, on, where);
-    case SW_THREADS:
-        return sw_int(arg, v, 1, 1024, &o->threads, where);
     case SW_ALPHA:
         if (*v)
             return usage(where, "unknown option '%s'", arg);
         o->alpha = on;
         return 0;
-    case SW_QUALITY:
-        return sw_int(arg, v, 0, 11, &o->quality, where);
-    case SW_CLOCK:
-        return sw_double(arg, v, -1e300, 1e300, &o->clock, where);
-    case SW_KFI:
-        return sw_int(arg, v, -1000000000, 1000000000, &o->initial_frame, where);
-    case SW_KFF:
-        return sw_int(arg, v, -1000000000, 1000000000, &o->final_frame, where);
-    case SW_KI:
-        return sw_double(arg, v, -1e300, 1e300, &o->initial_clock, where);
-    case SW_KF:
-        return sw_double(arg, v, -1e300, 1e300, &o->final_clock, where);
-    case SW_SR:
-        return sw_double(arg, v, 0.0, 1e9, &o->start_row, where);
-    case SW_ER:
-        return sw_double(arg, v, 0.0, 1e9, &o->end_row, where);
-    case SW_SC:
-        return sw_double(arg, v, 0.0, 1e9, &o->start_col, where);
-    case SW_EC:
-        return sw_double(arg, v, 0.0, 1e9, &o->end_col, where);
     case SW_HEADER:
         fprintf(stderr, "prt: warning: %soption '%s' (include header) is not supported, ignored\n",
                 where ? where : "", arg);
@@ -458,26 +498,25 @@ int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
 
 /* ---- INI-style settings ---------------------------------------------------------------------- */
 
+/* What a setting does when it is not one of the NumId numbers. */
 typedef enum SetKind {
-    ST_INPUT, ST_OUTPUT, ST_WIDTH, ST_HEIGHT, ST_AA, ST_AA_THRESH, ST_AA_DEPTH, ST_AA_METHOD,
-    ST_AA_GAMMA, ST_JITTER, ST_JITTER_AMOUNT, ST_LIBPATH, ST_DECLARE, ST_DISPLAY, ST_VERBOSE,
-    ST_THREADS, ST_FILETYPE, ST_ALPHA, ST_QUALITY, ST_CLOCK, ST_INIT_FRAME, ST_FINAL_FRAME,
-    ST_INIT_CLOCK, ST_FINAL_CLOCK, ST_SR, ST_ER, ST_SC, ST_EC, ST_TO_FILE, ST_BITS, ST_HEADER,
-    ST_IGNORE
+    ST_INPUT = N_COUNT, ST_OUTPUT, ST_AA, ST_JITTER, ST_LIBPATH, ST_DECLARE, ST_DISPLAY,
+    ST_VERBOSE, ST_FILETYPE, ST_ALPHA, ST_TO_FILE, ST_HEADER, ST_IGNORE
 } SetKind;
 
-static const struct { const char *key; SetKind kind; } settings[] = {
-    {"Input_File_Name", ST_INPUT}, {"Output_File_Name", ST_OUTPUT}, {"Width", ST_WIDTH},
-    {"Height", ST_HEIGHT}, {"Antialias", ST_AA}, {"Antialias_Threshold", ST_AA_THRESH},
-    {"Antialias_Depth", ST_AA_DEPTH}, {"Sampling_Method", ST_AA_METHOD},
-    {"Antialias_Gamma", ST_AA_GAMMA}, {"Jitter", ST_JITTER}, {"Jitter_Amount", ST_JITTER_AMOUNT},
+/* kind: a NumId (Width=640 sets the number) or a SetKind */
+static const struct { const char *key; int kind; } settings[] = {
+    {"Input_File_Name", ST_INPUT}, {"Output_File_Name", ST_OUTPUT}, {"Width", N_WIDTH},
+    {"Height", N_HEIGHT}, {"Antialias", ST_AA}, {"Antialias_Threshold", N_AA_THRESH},
+    {"Antialias_Depth", N_AA_DEPTH}, {"Sampling_Method", N_AA_METHOD},
+    {"Antialias_Gamma", N_AA_GAMMA}, {"Jitter", ST_JITTER}, {"Jitter_Amount", N_JITTER_AMOUNT},
     {"Library_Path", ST_LIBPATH}, {"Declare", ST_DECLARE}, {"Display", ST_DISPLAY},
-    {"Verbose", ST_VERBOSE}, {"Work_Threads", ST_THREADS}, {"Output_File_Type", ST_FILETYPE},
-    {"Output_Alpha", ST_ALPHA}, {"Quality", ST_QUALITY}, {"Clock", ST_CLOCK},
-    {"Initial_Frame", ST_INIT_FRAME}, {"Final_Frame", ST_FINAL_FRAME},
-    {"Initial_Clock", ST_INIT_CLOCK}, {"Final_Clock", ST_FINAL_CLOCK}, {"Start_Row", ST_SR},
-    {"End_Row", ST_ER}, {"Start_Column", ST_SC}, {"End_Column", ST_EC},
-    {"Output_to_File", ST_TO_FILE}, {"Bits_Per_Color", ST_BITS}, {"Include_Header", ST_HEADER},
+    {"Verbose", ST_VERBOSE}, {"Work_Threads", N_THREADS}, {"Output_File_Type", ST_FILETYPE},
+    {"Output_Alpha", ST_ALPHA}, {"Quality", N_QUALITY}, {"Clock", N_CLOCK},
+    {"Initial_Frame", N_INIT_FRAME}, {"Final_Frame", N_FINAL_FRAME},
+    {"Initial_Clock", N_INIT_CLOCK}, {"Final_Clock", N_FINAL_CLOCK}, {"Start_Row", N_SR},
+    {"End_Row", N_ER}, {"Start_Column", N_SC}, {"End_Column", N_EC},
+    {"Output_to_File", ST_TO_FILE}, {"Bits_Per_Color", N_BITS}, {"Include_Header", ST_HEADER},
     /* POV-Ray settings accepted and ignored */
     {"Pause_When_Done", ST_IGNORE}, {"Video_Mode", ST_IGNORE}, {"Palette", ST_IGNORE},
     {"Display_Gamma", ST_IGNORE}, {"File_Gamma", ST_IGNORE}, {"Test_Abort", ST_IGNORE},
@@ -512,40 +551,19 @@ static const struct { const char *key; SetKind kind; } settings[] = {
     {"Output_File_Gamma", ST_IGNORE}, {"Use_Read_Stdin", ST_IGNORE},
 };
 
-static int set_int(const char *text, const char *v, int lo, int hi, int *out, const char *where)
-{
-    int x;
-    if (parse_int(v, &x) != 0)
-        return usage(where, "bad number in '%s'", text);
-    if (x < lo || x > hi)
-        return usage(where, "value out of range in '%s' (%d to %d)", text, lo, hi);
-    *out = x;
-    return 0;
-}
-
-static int set_double(const char *text, const char *v, double lo, double hi, double *out,
-                      const char *where)
-{
-    double x;
-    if (parse_double(v, &x) != 0)
-        return usage(where, "bad number in '%s'", text);
-    if (x < lo || x > hi)
-        return usage(where, "value out of range in '%s' (%g to %g)", text, lo, hi);
-    *out = x;
-    return 0;
-}
-
 int cli_apply_setting(CliOptions *o, const char *key, const char *value, const char *text,
                       const char *where)
 {
     int kind = -1;
     for (size_t i = 0; i < sizeof settings / sizeof *settings; i++)
         if (!strcasecmp(key, settings[i].key)) {
-            kind = (int)settings[i].kind;
+            kind = settings[i].kind;
             break;
         }
     if (kind < 0)
         return usage(where, "unknown option '%s'", key);
+    if (kind < N_COUNT)
+        return set_num(o, (NumId)kind, value, IN_SETTING, text, where);
     switch ((SetKind)kind) {
     case ST_INPUT:
     case ST_OUTPUT:
@@ -559,15 +577,8 @@ int cli_apply_setting(CliOptions *o, const char *key, const char *value, const c
         else
             add_include_dir(o, value);
         return 0;
-    case ST_WIDTH: return set_int(text, value, 1, 65536, &o->width, where);
-    case ST_HEIGHT: return set_int(text, value, 1, 65536, &o->height, where);
     case ST_AA: o->antialias = parse_bool(value); return 0;
-    case ST_AA_THRESH: return set_double(text, value, 0.0, 3.0, &o->aa_threshold, where);
-    case ST_AA_DEPTH: return set_int(text, value, 1, 9, &o->aa_depth, where);
-    case ST_AA_METHOD: return set_int(text, value, 1, 2, &o->aa_method, where);
-    case ST_AA_GAMMA: return set_double(text, value, 0.01, 100.0, &o->aa_gamma, where);
     case ST_JITTER: o->jitter = parse_bool(value); return 0;
-    case ST_JITTER_AMOUNT: return set_double(text, value, 0.0, 1.0, &o->jitter_amount, where);
     case ST_DECLARE: {
         const char *eq = strchr(value, '=');
         if (!eq || eq == value || !eq[1])
@@ -577,7 +588,6 @@ int cli_apply_setting(CliOptions *o, const char *key, const char *value, const c
     }
     case ST_DISPLAY: o->display = parse_bool(value); return 0;
     case ST_VERBOSE: o->verbose = parse_bool(value); return 0;
-    case ST_THREADS: return set_int(text, value, 1, 1024, &o->threads, where);
     case ST_FILETYPE: {
         static const char letters[] = "NTCPEHJBS";
         char t = (char)toupper((unsigned char)value[0]);
@@ -587,20 +597,7 @@ int cli_apply_setting(CliOptions *o, const char *key, const char *value, const c
         return 0;
     }
     case ST_ALPHA: o->alpha = parse_bool(value); return 0;
-    case ST_QUALITY: return set_int(text, value, 0, 11, &o->quality, where);
-    case ST_CLOCK: return set_double(text, value, -1e300, 1e300, &o->clock, where);
-    case ST_INIT_FRAME:
-        return set_int(text, value, -1000000000, 1000000000, &o->initial_frame, where);
-    case ST_FINAL_FRAME:
-        return set_int(text, value, -1000000000, 1000000000, &o->final_frame, where);
-    case ST_INIT_CLOCK: return set_double(text, value, -1e300, 1e300, &o->initial_clock, where);
-    case ST_FINAL_CLOCK: return set_double(text, value, -1e300, 1e300, &o->final_clock, where);
-    case ST_SR: return set_double(text, value, 0.0, 1e9, &o->start_row, where);
-    case ST_ER: return set_double(text, value, 0.0, 1e9, &o->end_row, where);
-    case ST_SC: return set_double(text, value, 0.0, 1e9, &o->start_col, where);
-    case ST_EC: return set_double(text, value, 0.0, 1e9, &o->end_col, where);
     case ST_TO_FILE: o->output_to_file = parse_bool(value); return 0;
-    case ST_BITS: return set_int(text, value, 5, 16, &o->bits, where);
     case ST_HEADER:
         fprintf(stderr, "prt: warning: %s'%s' (include header) is not supported, ignored\n",
                 where ? where : "", text);
@@ -669,39 +666,13 @@ static int set_mode(CliOptions *o, CliMode m, const char *opt)
     return 0;
 }
 
-static int long_int(const char *opt, const char *v, int lo, int hi, int *out)
-{
-    int x;
-    if (parse_int(v, &x) != 0)
-        return usage(NULL, "bad number '%s' for option '%s'", v, opt);
-    if (x < lo || x > hi)
-        return usage(NULL, "value out of range for option '%s' (%d to %d)", opt, lo, hi);
-    *out = x;
-    return 0;
-}
-
-static int long_double(const char *opt, const char *v, double lo, double hi, double *out)
-{
-    double x;
-    if (parse_double(v, &x) != 0)
-        return usage(NULL, "bad number '%s' for option '%s'", v, opt);
-    if (x < lo || x > hi)
-        return usage(NULL, "value out of range for option '%s' (%g to %g)", opt, lo, hi);
-    *out = x;
-    return 0;
-}
-
 static int apply_long(CliOptions *o, int k, const char *opt, const char *val)
 {
     switch ((LongKind)k) {
-    case LO_OUTPUT:
-        if (!*val)
-            return usage(NULL, "option '%s' needs a file name", opt);
-        set_str(&o->output, val);
-        return 0;
-    case LO_WIDTH: return long_int(opt, val, 1, 65536, &o->width);
-    case LO_HEIGHT: return long_int(opt, val, 1, 65536, &o->height);
-    case LO_THREADS: return long_int(opt, val, 0, 1024, &o->threads);
+    case LO_OUTPUT: return set_text(&o->output, val, "a file name", opt, NULL);
+    case LO_WIDTH: return set_num(o, N_WIDTH, val, IN_LONG, opt, NULL);
+    case LO_HEIGHT: return set_num(o, N_HEIGHT, val, IN_LONG, opt, NULL);
+    case LO_THREADS: return set_num(o, N_LONG_THREADS, val, IN_LONG, opt, NULL);
     case LO_QUIET: o->quiet = 1; return 0;
     case LO_HELP: o->mode = CLI_HELP; return 0;
     case LO_VERSION: if (o->mode != CLI_HELP) o->mode = CLI_VERSION; return 0;
@@ -710,28 +681,12 @@ static int apply_long(CliOptions *o, int k, const char *opt, const char *val)
     case LO_DUMP_GRAPH: return set_mode(o, CLI_DUMP_GRAPH, opt);
     case LO_STATS: o->stats = 1; return 0;
     case LO_VERBOSE: o->verbose = 1; return 0;
-    case LO_INCLUDE:
-        if (!*val)
-            return usage(NULL, "option '%s' needs a directory", opt);
-        add_include_dir(o, val);
-        return 0;
-    case LO_DIFF:
-        if (!*val)
-            return usage(NULL, "option '%s' needs a file name", opt);
-        set_str(&o->diff_path, val);
-        return 0;
-    case LO_KEEP:
-        if (!*val)
-            return usage(NULL, "option '%s' needs a directory", opt);
-        set_str(&o->keep_dir, val);
-        return 0;
-    case LO_POVRAY:
-        if (!*val)
-            return usage(NULL, "option '%s' needs a program", opt);
-        set_str(&o->povray, val);
-        return 0;
-    case LO_MIN_PSNR: return long_double(opt, val, -1e9, 1e9, &o->min_psnr);
-    case LO_MAX_OFF: return long_double(opt, val, 0.0, 1.0, &o->max_off);
+    case LO_INCLUDE: return add_dir_option(o, val, opt, NULL);
+    case LO_DIFF: return set_text(&o->diff_path, val, "a file name", opt, NULL);
+    case LO_KEEP: return set_text(&o->keep_dir, val, "a directory", opt, NULL);
+    case LO_POVRAY: return set_text(&o->povray, val, "a program", opt, NULL);
+    case LO_MIN_PSNR: return set_num(o, N_MIN_PSNR, val, IN_LONG, opt, NULL);
+    case LO_MAX_OFF: return set_num(o, N_MAX_OFF, val, IN_LONG, opt, NULL);
     }
     return usage(NULL, "unknown option '%s'", opt);
 }

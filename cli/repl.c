@@ -807,6 +807,7 @@ int repl_main(int argc, char **argv)
     if (r.tty_in) setlocale(LC_CTYPE, "");
     r.tty_out = isatty(STDOUT_FILENO);
     r.arena = arena_new();
+    img_preload();          /* the image module loads while the scene is read and typed */
     install_sigint();
     if (new_session(&r, scene) != 0) {
         if (new_session(&r, NULL) != 0) return 1;
@@ -874,5 +875,6 @@ int repl_main(int argc, char **argv)
     free(r.scene);
     free(r.last_file);
     cli_strlist_free(&r.incdirs);
+    img_preload_wait();
     return r.failed && !r.tty_in ? 1 : 0;
 }

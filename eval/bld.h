@@ -57,7 +57,8 @@ enum {
     BLD_WARN_AREA = 1u << 1,
     BLD_WARN_MEDIA = 1u << 2,
     BLD_WARN_PHOTONS = 1u << 4,
-    BLD_WARN_IRID = 1u << 5
+    BLD_WARN_IRID = 1u << 5,
+    BLD_WARN_MAP_ORDER = 1u << 6    /* bld_pattern.c: a blend map not in ascending order */
 };
 
 struct BldState {
@@ -114,6 +115,12 @@ void bld_normal_pattern_done(Ev *ev, RgNormal *n, int owned);
 /* The items of a pigment / normal body read from a cursor (map entries: [v BODY]). */
 RgPigment *bld_pigment_body(Ev *ev, EvCursor *c, const RgPigment *base);
 RgNormal *bld_normal_body(Ev *ev, EvCursor *c, const RgNormal *base);
+RgTexture *bld_texture_body(Ev *ev, EvCursor *c);
+void bld_sky_sphere(Ev *ev, const Ast *block);   /* sky_sphere {} at top level (bld_material.c) */
+/* texture patterns: texture_map, checker/hexagon/... texture lists (RgTexture.tmap) */
+int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, int *owned);
+void bld_texture_pattern_done(Ev *ev, RgTexture *t, int owned, Span at);
+const void *bld_pattern_xf_texmap(Ev *ev, const void *tmap, const Xform *t);
 /* A copy of p moved by t, sub-pigments (pigment_map, lists) moved too. */
 RgPigment *bld_pattern_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t);
 

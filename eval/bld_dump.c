@@ -15,6 +15,7 @@
 #include <math.h>
 #include "eval/eval.h"
 #include "eval/bld.h"
+#include "render/pattern.h"
 
 static void num(FILE *o, double d)
 {
@@ -23,33 +24,46 @@ static void num(FILE *o, double d)
     fprintf(o, "%.6g", d);
 }
 
-static void vec(FILE *o, V3 v)
+/* <a, b, ...> */
+static void tuple(FILE *o, const double *d, int n)
 {
     fputc('<', o);
-    num(o, v.x); fputs(", ", o);
-    num(o, v.y); fputs(", ", o);
-    num(o, v.z);
+    for (int i = 0; i < n; i++) {
+        if (i) fputs(", ", o);
+        num(o, d[i]);
+    }
     fputc('>', o);
+}
+
+static void vec(FILE *o, V3 v)
+{
+    const double d[3] = {v.x, v.y, v.z};
+    tuple(o, d, 3);
+}
+
+/* label, then the value: " radius 1" */
+static void put_num(FILE *o, const char *label, double d)
+{
+    fputs(label, o);
+    num(o, d);
+}
+
+static void put_vec(FILE *o, const char *label, V3 v)
+{
+    fputs(label, o);
+    vec(o, v);
 }
 
 static void rgb(FILE *o, RgColor c)
 {
-    fputc('<', o);
-    num(o, c.r); fputs(", ", o);
-    num(o, c.g); fputs(", ", o);
-    num(o, c.b);
-    fputc('>', o);
+    const double d[3] = {c.r, c.g, c.b};
+    tuple(o, d, 3);
 }
 
 static void rgbft(FILE *o, RgColor c)
 {
-    fputc('<', o);
-    num(o, c.r); fputs(", ", o);
-    num(o, c.g); fputs(", ", o);
-    num(o, c.b); fputs(", ", o);
-    num(o, c.f); fputs(", ", o);
-    num(o, c.t);
-    fputc('>', o);
+    const double d[5] = {c.r, c.g, c.b, c.f, c.t};
+    tuple(o, d, 5);
 }
 
 static void ind(FILE *o, int depth)
@@ -128,7 +142,12 @@ static void texture(FILE *o, const char *what, const RgTexture *t, int depth)
         else {
             fputs("pigment ", o);
             if (t->pigment->kind == RG_PIG_SOLID) rgbft(o, t->pigment->color);
-            else fputs("pattern", o);
+            else {      /* pattern: RtPatKind, map entries, sub-pigments, warps */
+                const RtPigmentPattern *pp = t->pigment->pattern;
+                fputs("pattern", o);
+                if (pp) fprintf(o, " kind %d map %d sub %d warps %d", (int)pp->pat.kind, pp->cmap.n,
+                                pp->nsub, pp->pat.nwarps);
+            }
             xform(o, t->pigment->xf);
             fputc('\n', o);
         }
@@ -150,11 +169,11 @@ static void interior(FILE *o, const RgInterior *in, int depth)
     ind(o, depth);
     fputs("interior ior ", o);
     num(o, in->ior);
-    if (in->caustics != 0) { fputs(" caustics ", o); num(o, in->caustics); }
-    if (in->dispersion != 1) { fputs(" dispersion ", o); num(o, in->dispersion); }
-    if (in->dispersion_samples != 7) { fputs(" dispersion_samples ", o); num(o, in->dispersion_samples); }
-    if (in->fade_distance != 0) { fputs(" fade_distance ", o); num(o, in->fade_distance); }
-    if (in->fade_power != 0) { fputs(" fade_power ", o); num(o, in->fade_power); }
+    if (in->caustics != 0) put_num(o, " caustics ", in->caustics);
+    if (in->dispersion != 1) put_num(o, " dispersion ", in->dispersion);
+    if (in->dispersion_samples != 7) put_num(o, " dispersion_samples ", in->dispersion_samples);
+    if (in->fade_distance != 0) put_num(o, " fade_distance ", in->fade_distance);
+    if (in->fade_power != 0) put_num(o, " fade_power ", in->fade_power);
     if (in->fade_color.r != 0 || in->fade_color.g != 0 || in->fade_color.b != 0) {
         fputs(" fade_color ", o);
         rgb(o, in->fade_color);
@@ -181,29 +200,29 @@ static void object(FILE *o, const RgObject *ob, int depth)
     fputs(kind_name(ob->kind), o);
     switch (ob->kind) {
     case RG_SPHERE:
-        fputs(" center ", o); vec(o, ob->u.sphere.center);
-        fputs(" radius ", o); num(o, ob->u.sphere.radius);
+        put_vec(o, " center ", ob->u.sphere.center);
+        put_num(o, " radius ", ob->u.sphere.radius);
         break;
     case RG_BOX:
-        fputs(" ", o); vec(o, ob->u.box.lo); fputs(" ", o); vec(o, ob->u.box.hi);
+        put_vec(o, " ", ob->u.box.lo); put_vec(o, " ", ob->u.box.hi);
         break;
     case RG_PLANE:
-        fputs(" normal ", o); vec(o, ob->u.plane.normal);
-        fputs(" dist ", o); num(o, ob->u.plane.dist);
+        put_vec(o, " normal ", ob->u.plane.normal);
+        put_num(o, " dist ", ob->u.plane.dist);
         break;
     case RG_CYLINDER:
-        fputs(" ", o); vec(o, ob->u.cone.base); fputs(" ", o); vec(o, ob->u.cone.cap);
-        fputs(" radius ", o); num(o, ob->u.cone.base_r);
+        put_vec(o, " ", ob->u.cone.base); put_vec(o, " ", ob->u.cone.cap);
+        put_num(o, " radius ", ob->u.cone.base_r);
         break;
     case RG_CONE:
-        fputs(" ", o); vec(o, ob->u.cone.base); fputs(" ", o); num(o, ob->u.cone.base_r);
-        fputs(" ", o); vec(o, ob->u.cone.cap); fputs(" ", o); num(o, ob->u.cone.cap_r);
+        put_vec(o, " ", ob->u.cone.base); put_num(o, " ", ob->u.cone.base_r);
+        put_vec(o, " ", ob->u.cone.cap); put_num(o, " ", ob->u.cone.cap_r);
         break;
     case RG_DISC:
-        fputs(" center ", o); vec(o, ob->u.disc.center);
-        fputs(" normal ", o); vec(o, ob->u.disc.normal);
-        fputs(" radius ", o); num(o, ob->u.disc.radius);
-        fputs(" hole ", o); num(o, ob->u.disc.hole);
+        put_vec(o, " center ", ob->u.disc.center);
+        put_vec(o, " normal ", ob->u.disc.normal);
+        put_num(o, " radius ", ob->u.disc.radius);
+        put_num(o, " hole ", ob->u.disc.hole);
         break;
     case RG_QUADRIC: {
         const double *q = &ob->u.quadric.a;
@@ -213,8 +232,8 @@ static void object(FILE *o, const RgObject *ob, int depth)
         break;
     }
     case RG_TORUS:
-        fputs(" major ", o); num(o, ob->u.torus.major);
-        fputs(" minor ", o); num(o, ob->u.torus.minor);
+        put_num(o, " major ", ob->u.torus.major);
+        put_num(o, " minor ", ob->u.torus.minor);
         break;
     case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE:
         fprintf(o, " (%d)", ob->nkids);
@@ -256,15 +275,15 @@ static void light(FILE *o, const RgLight *l)
     vec(o, l->pos);
     fputs(" color ", o);
     rgb(o, l->color);
-    if (l->kind != RG_LIGHT_POINT) { fputs(" point_at ", o); vec(o, l->point_at); }
+    if (l->kind != RG_LIGHT_POINT) put_vec(o, " point_at ", l->point_at);
     if (l->kind == RG_LIGHT_SPOT) {
-        fputs(" radius ", o); num(o, l->radius);
-        fputs(" falloff ", o); num(o, l->falloff);
-        fputs(" tightness ", o); num(o, l->tightness);
+        put_num(o, " radius ", l->radius);
+        put_num(o, " falloff ", l->falloff);
+        put_num(o, " tightness ", l->tightness);
     }
     if (l->shadowless) fputs(" shadowless", o);
-    if (l->fade_distance != 0) { fputs(" fade_distance ", o); num(o, l->fade_distance); }
-    if (l->fade_power != 0) { fputs(" fade_power ", o); num(o, l->fade_power); }
+    if (l->fade_distance != 0) put_num(o, " fade_distance ", l->fade_distance);
+    if (l->fade_power != 0) put_num(o, " fade_power ", l->fade_power);
     if (!l->media_interaction) fputs(" media_interaction off", o);
     if (l->media_attenuation) fputs(" media_attenuation on", o);
     fputc('\n', o);
@@ -275,15 +294,15 @@ void bld_dump_scene(FILE *o, const RgScene *s)
     const RgCamera *c = &s->camera;
     fprintf(o, "camera %s location ", c->kind == RG_CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
     vec(o, c->location);
-    fputs(" direction ", o); vec(o, c->direction);
-    fputs(" right ", o); vec(o, c->right);
-    fputs(" up ", o); vec(o, c->up);
+    put_vec(o, " direction ", c->direction);
+    put_vec(o, " right ", c->right);
+    put_vec(o, " up ", c->up);
     fputc('\n', o);
     const RgGlobals *g = &s->globals;
     fprintf(o, "globals max_trace_level %d adc_bailout ", g->max_trace_level);
     num(o, g->adc_bailout);
     fputs(" ambient_light ", o); rgb(o, g->ambient_light);
-    if (g->assumed_gamma_set) { fputs(" assumed_gamma ", o); num(o, g->assumed_gamma); }
+    if (g->assumed_gamma_set) put_num(o, " assumed_gamma ", g->assumed_gamma);
     fprintf(o, " number_of_waves %d noise_generator %d", g->number_of_waves, g->noise_generator);
     fputc('\n', o);
     fputs("background ", o);

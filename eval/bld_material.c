@@ -342,6 +342,7 @@ RgNormal *bld_normal_body(Ev *ev, EvCursor *cp, const RgNormal *base)
     RgNormal *n = bld_alloc(ev, sizeof *n);
     if (base) *n = *base;
     else if (bld_default_texture(ev)->normal) *n = *bld_default_texture(ev)->normal;
+    else n->amount = 0.5;    /* POV-Ray's amount of a new normal */
     int owned = 0;
     const Ast *it;
     Xform xf;
@@ -397,8 +398,16 @@ RgTexture *bld_texture(Ev *ev, const Ast *block)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
+    return bld_texture_body(ev, &c);
+}
+
+RgTexture *bld_texture_body(Ev *ev, EvCursor *cp)
+{
+#define c (*cp)
     Value v;
     RgTexture *t;
+    Span at = c.block;
+    int owned = 0;
     if (bld_peek_value_of(ev, &c, V_TEXTURE, &v)) t = bld_tex_copy_chain(ev, v.u.tex);
     else t = bld_tex_copy_layer(ev, bld_default_texture(ev));
     const Ast *it;
@@ -406,9 +415,10 @@ RgTexture *bld_texture(Ev *ev, const Ast *block)
     while ((it = ev_next(ev, &c))) {
         if (bld_xform_item(ev, &c, it, &xf)) {
             t = bld_xf_texture(ev, t, &xf);
+            owned = 0;
             continue;
         }
-        if (it->kind == A_BLOCK) {
+        if (it->kind == A_BLOCK && !t->tmap) {
             switch (it->op) {
             case K_pigment: t->pigment = bld_pigment(ev, it, t->pigment); continue;
             case K_normal: t->normal = bld_normal(ev, it, t->normal); continue;
@@ -418,12 +428,15 @@ RgTexture *bld_texture(Ev *ev, const Ast *block)
         }
         if (it->kind == A_KW && it->op == K_uv_mapping)
             ev_error(ev, it->span, "uv_mapping is not supported yet");
+        if (bld_texture_pattern_item(ev, &c, it, t, &owned)) continue;
         if ((it->kind == A_KW || it->kind == A_BLOCK)
             && (bld_is_pattern_kw(it->op) || is_pattern_mod_kw(it->op)))
             ev_error(ev, it->span, "texture pattern '%s' is not supported yet", kw_name(it->op));
         bld_unexpected(ev, it, "texture");
     }
+    bld_texture_pattern_done(ev, t, owned, at);
     return t;
+#undef c
 }
 
 /* ---- interior ------------------------------------------------------------------------------ */
@@ -542,4 +555,51 @@ void bld_default(Ev *ev, const Ast *blocks)
 void bld_texture_layer(Ev *ev, Value *acc, const Value *top)
 {
     acc->u.tex = link_layers(ev, top->u.tex, acc->u.tex);
+}
+
+/* ---- sky_sphere ---------------------------------------------------------------------------- */
+
+static void sky_items(Ev *ev, const Ast *block, RgScene *s, int depth)
+{
+    EvCursor c;
+    ev_cursor_init(ev, &c, block);
+    const Ast *p = ev_peek(ev, &c);
+    if (p && (p->kind == A_IDENT || p->kind == A_INDEX)) {     /* a declared sky_sphere */
+        Value v;
+        ev_next(ev, &c);
+        ev_eval(ev, p, &v);
+        if (v.kind != V_BUILDER || v.n != K_sky_sphere)
+            ev_error(ev, p->span, "expected a sky_sphere identifier, not %s", ev_kind_name(v.kind));
+        if (depth > 32) ev_error(ev, p->span, "sky_sphere identifiers nested too deeply");
+        sky_items(ev, (const Ast *)v.u.p, s, depth + 1);
+    }
+    const Ast *it;
+    Xform xf;
+    while ((it = ev_next(ev, &c))) {
+        if (bld_xform_item(ev, &c, it, &xf)) {
+            bld_xf_apply(ev, &s->sky_xf, &xf);
+        } else if (it->kind == A_BLOCK && it->op == K_pigment) {
+            const RgPigment **np = bld_alloc(ev, sizeof *np * (size_t)(s->nsky + 1));
+            for (int i = 0; i < s->nsky; i++) np[i] = s->sky[i];
+            np[s->nsky++] = bld_pigment(ev, it, NULL);
+            s->sky = np;
+        } else if (it->kind == A_KW && it->op == K_emission) {
+            s->sky_emission = bld_next_color(ev, &c);
+        } else {
+            bld_unexpected(ev, it, "sky_sphere");
+        }
+    }
+}
+
+/* sky_sphere { [SKY_SPHERE_IDENT] pigment {...}... [emission COLOR] [TRANSFORMS] } — the last
+ * one in the scene is used (POV-Ray warns "Only one sky-sphere allowed"). */
+void bld_sky_sphere(Ev *ev, const Ast *block)
+{
+    RgScene *s = ev->scene;
+    if (s->nsky > 0) ev_warning(ev, block->span, "only one sky_sphere allowed (the last one is used)");
+    s->sky = NULL;
+    s->nsky = 0;
+    s->sky_xf = NULL;
+    s->sky_emission = (RgColor){1, 1, 1, 0, 0};
+    sky_items(ev, block, s, 0);
 }

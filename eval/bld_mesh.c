@@ -6,6 +6,7 @@
 #include <math.h>
 #include "eval/bld.h"
 #include "render/mesh.h"
+#include "render/pattern.h"
 
 /* ---- reading list blocks (vertex_vectors { n, <..>, ... } etc.) ----------------------------- */
 
@@ -134,13 +135,64 @@ typedef struct MeshIn {
     uint32_t nn;
     uint32_t (*f)[3];
     uint32_t (*fn)[3];       /* NULL: all flat */
-    int32_t *ftex;           /* per face texture index (-1: the mesh's own), or NULL */
+    int32_t *ftex;           /* per face texture group (-1: the mesh's own), or NULL */
     uint32_t nf;
-    RgTexture **texs;
-    int ntex;
+    RgTexture **texs;        /* per group: its texture */
+    struct VtxGroup **vgrp;  /* per group: its three-texture blend state, or NULL */
+    int ntex;                /* number of groups */
     V3 inside;
     int has_inside;
 } MeshIn;
+
+/* Three textures per face (mesh2 `<a,b,c>, ta, tb, tc`): POV-Ray blends the three shaded
+ * textures with the barycentric weights of the hit point. prt expresses that as two nested
+ * texture maps over a callback pattern evaluated in the mesh's own space (transforms of the
+ * object move the maps with it): t_a .. [t_b .. t_c], weights from rt_mesh_locate. */
+typedef struct VtxGroup { const RtMesh *part; } VtxGroup;   /* set once the part is built */
+typedef struct VtxCtx { const VtxGroup *g; int inner; } VtxCtx;
+
+static double vtx_weight(void *ctx, V3 p)
+{
+    const VtxCtx *c = ctx;
+    double w[3];
+    if (!c->g->part || rt_mesh_locate(c->g->part, p, w) < 0) return 0.0;
+    if (!c->inner) return w[1] + w[2];                   /* t_a -> (t_b, t_c) */
+    return w[1] + w[2] > 0 ? w[2] / (w[1] + w[2]) : 0.0; /* t_b -> t_c */
+}
+
+static RgTexture *blend_map(Ev *ev, const VtxGroup *g, int inner, const RgTexture *t0,
+                            const RgTexture *t1)
+{
+    VtxCtx *ctx = bld_alloc(ev, sizeof *ctx);
+    ctx->g = g;
+    ctx->inner = inner;
+    RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+    rt_pattern_init(&tm->pat, RT_PAT_CALLBACK);
+    tm->pat.frequency = 0.0;           /* the weight as it is: no wrap, ramp wave */
+    tm->pat.cb = vtx_weight;
+    tm->pat.cb_ctx = ctx;
+    tm->pat.cb_raw = 1;
+    tm->xf = NULL;                     /* pattern space = the mesh's space until transformed */
+    tm->n = 2;
+    double *val = bld_alloc(ev, 2 * sizeof *val);
+    val[0] = 0.0;
+    val[1] = 1.0;
+    tm->value = val;
+    const RgTexture **tx = bld_alloc(ev, 2 * sizeof *tx);
+    tx[0] = t0;
+    tx[1] = t1;
+    tm->tex = tx;
+    RgTexture *t = bld_alloc(ev, sizeof *t);
+    *t = *t0;                          /* pigment/finish of the first, for what looks at them */
+    t->next_layer = NULL;
+    t->tmap = tm;
+    return t;
+}
+
+static RgTexture *vertex_blend(Ev *ev, const VtxGroup *g, RgTexture *ta, RgTexture *tb, RgTexture *tc)
+{
+    return blend_map(ev, g, 0, ta, blend_map(ev, g, 1, tb, tc));
+}
 
 static RtMesh *mesh_part(Ev *ev, const MeshIn *in, uint32_t (*f)[3], uint32_t (*fn)[3], uint32_t nf)
 {
@@ -168,8 +220,12 @@ static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
             if (in->ftex[i] != in->ftex[0]) single = 0;
     if (single) {
         RgObject *o = new_object(ev, RG_MESH, span);
-        o->u.mesh.m = mesh_part(ev, in, in->f, in->fn, in->nf);
-        if (in->ftex && in->ftex[0] >= 0) o->tex = in->texs[in->ftex[0]];
+        RtMesh *m = mesh_part(ev, in, in->f, in->fn, in->nf);
+        o->u.mesh.m = m;
+        if (in->ftex && in->ftex[0] >= 0) {
+            o->tex = in->texs[in->ftex[0]];
+            if (in->vgrp && in->vgrp[in->ftex[0]]) in->vgrp[in->ftex[0]]->part = m;
+        }
         return o;
     }
     const RtMesh *whole = NULL;
@@ -199,6 +255,7 @@ static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
         }
         RtMesh *m = mesh_part(ev, in, f, fn, cnt[g]);
         m->whole = whole;
+        if (g > 0 && in->vgrp && in->vgrp[g - 1]) in->vgrp[g - 1]->part = m;
         RgObject *o = new_object(ev, RG_MESH, span);
         o->u.mesh.m = m;
         if (g > 0) o->tex = in->texs[g - 1];
@@ -391,7 +448,8 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
     uint32_t cnt = rd_count(&r);
     uint32_t (*f)[3] = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *f);
     int32_t *tex = NULL;
-    if (with_tex) tex = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *tex);
+    if (with_tex) tex = malloc((size_t)(cnt ? cnt : 1) * 3 * sizeof *tex);   /* ta tb tc */
+    if (with_tex && !tex) ev_error(ev, blk->span, "out of memory reading a mesh");
     int is_face = blk->op == K_face_indices;
     for (uint32_t i = 0; i < cnt; i++) {
         if (!rd_peek(&r)) rd_short(&r, "index triples", cnt, i);
@@ -407,7 +465,7 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
             f[i][k] = (uint32_t)x;
         }
         if (with_tex) {
-            tex[i] = -1;
+            tex[3 * i] = tex[3 * i + 1] = tex[3 * i + 2] = -1;
             if (rd_next_is_float(&r)) {
                 double t[3];
                 int nt = 0;
@@ -416,7 +474,7 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
                 for (int k = 0; k < nt; k++)
                     if (!(t[k] >= 0 && t[k] < ntex) || t[k] != floor(t[k]))
                         ev_error(ev, r.last, "Texture index out of range in mesh2: %g (texture_list has %d)", t[k], ntex);
-                tex[i] = (int32_t)t[0];
+                for (int k = 0; k < 3; k++) tex[3 * i + k] = (int32_t)t[nt == 3 ? k : 0];
                 *any_tex = 1;
                 if (nt == 3 && (t[1] != t[0] || t[2] != t[0])) *per_vertex = 1;
             }
@@ -426,6 +484,65 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
     *n = cnt;
     if (ftex) *ftex = tex;
     return f;
+}
+
+/* Texture groups of the faces: group i < ntex is texture_list entry i; every distinct
+ * (ta, tb, tc) triple with different textures gets a blended group of its own. */
+static void face_groups(Ev *ev, MeshIn *in, const int32_t *tex3, uint32_t nf)
+{
+    in->ftex = bld_alloc(ev, (size_t)(nf ? nf : 1) * sizeof *in->ftex);
+    size_t cap = 64, used = 0;
+    uint64_t *keys = malloc(cap * sizeof *keys);
+    int32_t *ids = malloc(cap * sizeof *ids);
+    Buf gt = {NULL, 0, 0, sizeof(RgTexture *)}, gv = {NULL, 0, 0, sizeof(VtxGroup *)};
+    if (!keys || !ids) ev_error(ev, (Span){SRC_NONE, 0, 0}, "out of memory reading a mesh");
+    memset(keys, 0xff, cap * sizeof *keys);
+    for (int i = 0; i < in->ntex; i++) {
+        *(RgTexture **)buf_push(ev, &gt, (Span){SRC_NONE, 0, 0}) = in->texs[i];
+        *(VtxGroup **)buf_push(ev, &gv, (Span){SRC_NONE, 0, 0}) = NULL;
+    }
+    for (uint32_t i = 0; i < nf; i++) {
+        int32_t a = tex3[3 * i], b = tex3[3 * i + 1], c = tex3[3 * i + 2];
+        if (a == b && b == c) { in->ftex[i] = a; continue; }
+        uint64_t key = ((uint64_t)(uint32_t)a << 42) ^ ((uint64_t)(uint32_t)b << 21) ^ (uint64_t)(uint32_t)c;
+        size_t h = (size_t)((key * 0x9E3779B97F4A7C15ull) >> 20) & (cap - 1);
+        while (keys[h] != UINT64_MAX && keys[h] != key) h = (h + 1) & (cap - 1);
+        if (keys[h] == UINT64_MAX) {
+            VtxGroup *g = bld_alloc(ev, sizeof *g);
+            keys[h] = key;
+            ids[h] = (int32_t)gt.n;
+            *(RgTexture **)buf_push(ev, &gt, (Span){SRC_NONE, 0, 0}) =
+                vertex_blend(ev, g, in->texs[a], in->texs[b], in->texs[c]);
+            *(VtxGroup **)buf_push(ev, &gv, (Span){SRC_NONE, 0, 0}) = g;
+            if (++used * 2 > cap) {               /* grow and rehash */
+                size_t nc = cap * 2;
+                uint64_t *nk = malloc(nc * sizeof *nk);
+                int32_t *ni = malloc(nc * sizeof *ni);
+                if (!nk || !ni) ev_error(ev, (Span){SRC_NONE, 0, 0}, "out of memory reading a mesh");
+                memset(nk, 0xff, nc * sizeof *nk);
+                for (size_t j = 0; j < cap; j++) {
+                    if (keys[j] == UINT64_MAX) continue;
+                    size_t hh = (size_t)((keys[j] * 0x9E3779B97F4A7C15ull) >> 20) & (nc - 1);
+                    while (nk[hh] != UINT64_MAX) hh = (hh + 1) & (nc - 1);
+                    nk[hh] = keys[j];
+                    ni[hh] = ids[j];
+                }
+                free(keys); free(ids);
+                keys = nk; ids = ni; cap = nc;
+                h = SIZE_MAX;
+            }
+        }
+        if (h == SIZE_MAX) {                      /* after a rehash: find it again */
+            h = (size_t)((key * 0x9E3779B97F4A7C15ull) >> 20) & (cap - 1);
+            while (keys[h] != key) h = (h + 1) & (cap - 1);
+        }
+        in->ftex[i] = ids[h];
+    }
+    free(keys);
+    free(ids);
+    in->ntex = (int)gt.n;
+    in->texs = buf_to_arena(ev, &gt);
+    in->vgrp = buf_to_arena(ev, &gv);
 }
 
 static RgObject *mesh2_block(Ev *ev, const Ast *block, EvCursor *c)
@@ -499,8 +616,10 @@ done:
     if (!have_v) ev_error(ev, block->span, "mesh2 needs vertex_vectors");
     if (!fi) ev_error(ev, block->span, "mesh2 needs face_indices");
     uint32_t nf;
-    uint32_t (*f)[3] = read_indices(ev, fi, &nf, in.nv, 1, in.ntex, &in.ftex, &per_vertex, &any_tex);
-    if (!any_tex) in.ftex = NULL;
+    int32_t *tex3 = NULL;
+    uint32_t (*f)[3] = read_indices(ev, fi, &nf, in.nv, 1, in.ntex, &tex3, &per_vertex, &any_tex);
+    if (any_tex) face_groups(ev, &in, tex3, nf);
+    free(tex3);
     uint32_t (*fn)[3] = NULL;
     if (ni) {
         if (!in.vn) ev_error(ev, ni->span, "normal_indices without normal_vectors");
@@ -517,9 +636,6 @@ done:
                                  "but normal_vectors has %u (no normal_indices given)", i, f[i][k], in.nn);
         fn = f;
     }
-    if (per_vertex)
-        ev_warning(ev, fi->span, "mesh2: interpolating three textures per face is not supported yet; "
-                   "each face uses its first texture");
     /* drop degenerate faces (as POV-Ray does), keep the arrays parallel */
     uint32_t (*ff)[3] = fn == f && fn ? bld_alloc(ev, (size_t)nf * sizeof *ff) : NULL;
     if (ff) { memcpy(ff, f, (size_t)nf * sizeof *ff); fn = ff; }
@@ -593,30 +709,38 @@ static RgObject *polygon_block(Ev *ev, const Ast *block, EvCursor *c)
         p[i] = ev_next_vector(ev, c);
         check_finite(ev, c->last, p[i], "polygon point");
     }
-    /* the plane (Newell's normal over all points: robust for concave outlines) */
-    V3 nz = v3(0, 0, 0), cen = v3(0, 0, 0);
-    for (int i = 0; i < n; i++) {
-        V3 a = p[i], b = p[(i + 1) % n];
-        nz.x += (a.y - b.y) * (a.z + b.z);
-        nz.y += (a.z - b.z) * (a.x + b.x);
-        nz.z += (a.x - b.x) * (a.y + b.y);
-        cen = v3_add(cen, a);
-    }
-    double nl = v3_len(nz);
-    if (!(nl > 0)) ev_error(ev, block->span, "polygon points are collinear (no plane)");
-    nz = v3_scale(nz, 1.0 / nl);
+    /* the plane as POV-Ray picks it: u = the first point away from p0, w = u x v for the
+     * first later point v not on that line; collinear or non-coplanar points (farther than
+     * 1e-10 from the plane) make POV-Ray ignore the polygon silently: prt warns */
     RtPoly *pl = bld_alloc(ev, sizeof *pl);
+    int bad = 0, i = 1;
+    V3 u = v3(0, 0, 0), w = v3(0, 0, 0);
+    for (; i < n; i++) {
+        u = v3_sub(p[i], p[0]);
+        if (v3_dot(u, u) > 1e-10) break;
+    }
+    for (i++; i < n; i++) {
+        V3 v = v3_sub(p[i], p[0]);
+        w = v3_cross(u, v);
+        if (v3_dot(v, v) > 1e-10 && v3_dot(w, w) > 1e-10) break;
+    }
+    if (i >= n) {
+        ev_warning(ev, block->span, "polygon points are collinear: the polygon is ignored (as POV-Ray does)");
+        bad = 1;
+        w = v3(0, 0, 1);
+        u = v3(1, 0, 0);
+    }
+    V3 nz = v3_norm(w);
+    V3 ex = v3_norm(u);
     pl->origin = p[0];
     pl->nz = nz;
-    V3 ex = fabs(nz.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
-    ex = v3_norm(v3_sub(ex, v3_scale(nz, v3_dot(ex, nz))));
     pl->ex = ex;
     pl->ey = v3_cross(nz, ex);
-    double scale = 0;
-    for (int i = 0; i < n; i++) scale = d_max(scale, v3_len(v3_sub(p[i], p[0])));
-    for (int i = 0; i < n; i++)
-        if (fabs(v3_dot(v3_sub(p[i], p[0]), nz)) > 1e-6 * (scale > 1 ? scale : 1))
-            ev_error(ev, block->span, "polygon points are not coplanar");
+    for (int k = 0; k < n && !bad; k++)
+        if (fabs(v3_dot(v3_sub(p[k], p[0]), nz)) > 1e-10) {
+            ev_warning(ev, block->span, "polygon points are not coplanar: the polygon is ignored (as POV-Ray does)");
+            bad = 1;
+        }
     pl->pt = bld_alloc(ev, sizeof *pl->pt * (size_t)(2 * n + 2));
     int ne = 0, start = 0;
     pl->lo = v3(HUGE_VAL, HUGE_VAL, HUGE_VAL);
@@ -631,7 +755,7 @@ static RgObject *polygon_block(Ev *ev, const Ast *block, EvCursor *c)
         uv[i][0] = v3_dot(q, ex);
         uv[i][1] = v3_dot(q, pl->ey);
     }
-    int i = 0;
+    i = 0;
     while (i < n) {
         start = i;
         int closed = 0;
@@ -652,7 +776,7 @@ static RgObject *polygon_block(Ev *ev, const Ast *block, EvCursor *c)
             ne++;
         }
     }
-    pl->nedges = ne;
+    pl->nedges = bad ? 0 : ne;
     RgObject *o = new_object(ev, RG_POLYGON, block->span);
     o->u.poly.p = pl;
     return o;

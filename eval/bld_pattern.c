@@ -1,5 +1,6 @@
 /* bld_pattern.c — pattern keywords, pattern modifiers, warps and blend maps (color_map, pigment_map, normal_map, slope_map) for the pigment and normal builders. */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 #include "eval/bld.h"
 #include "render/accel.h"
@@ -207,10 +208,35 @@ static void warp_block(Ev *ev, const Ast *block, RtPattern *pat)
     }
 }
 
-/* Pattern modifiers common to pigments and normals. Returns 1 when `it` was one. */
-static int pattern_mod(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat)
+/* warp {} in POV-Ray's order (measured): the point goes through the items of the pattern in
+ * reverse source order — the transforms given after the last warp (RgPigment.xf) first, then
+ * the last warp, the transforms before it, ... — with the classic turbulence always last.
+ * The warp array is in that evaluation order: a new warp goes in front, preceded by the
+ * transforms gathered in *xfslot so far (which then restarts from identity). */
+static void warp_insert(Ev *ev, const Ast *block, RtPattern *pat, Xform **xfslot)
 {
-    if (it->kind == A_BLOCK && it->op == K_warp) { warp_block(ev, it, pat); return 1; }
+    RtPattern tmp = *pat;
+    tmp.warps = NULL;
+    tmp.nwarps = 0;
+    warp_block(ev, block, &tmp);
+    int hasxf = xfslot && *xfslot;
+    int n = pat->nwarps + 1 + hasxf;
+    RtWarp *w = bld_alloc(ev, sizeof *w * (size_t)n);
+    w[0] = tmp.warps[0];
+    if (hasxf) {
+        rt_warp_init(&w[1], RT_WARP_TRANSFORM);
+        w[1].xf = **xfslot;
+        *xfslot = NULL;
+    }
+    if (pat->nwarps) memcpy(w + 1 + hasxf, pat->warps, sizeof *w * (size_t)pat->nwarps);
+    pat->warps = w;
+    pat->nwarps = n;
+}
+
+/* Pattern modifiers common to pigments and normals. Returns 1 when `it` was one. */
+static int pattern_mod(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat, Xform **xfslot)
+{
+    if (it->kind == A_BLOCK && it->op == K_warp) { warp_insert(ev, it, pat, xfslot); return 1; }
     if (it->kind != A_KW) return 0;
     switch (it->op) {
     case K_frequency: pat->frequency = ev_next_float(ev, c); return 1;
@@ -369,7 +395,7 @@ static RgColor value_color(Ev *ev, Span at, const Value *v)
 
 /* ---- blend maps ----------------------------------------------------------------------------- */
 
-enum { MAP_COLOR, MAP_PIGMENT, MAP_NORMAL, MAP_SLOPE };
+enum { MAP_COLOR, MAP_PIGMENT, MAP_NORMAL, MAP_SLOPE, MAP_TEXTURE };
 
 typedef struct MapAcc {
     int what, n;
@@ -378,15 +404,20 @@ typedef struct MapAcc {
     const void *sub[BLD_MAX_MAP];
     V3 slope[BLD_MAX_MAP];
     const char *name;
+    int weights;        /* average: the values are weights (any order, default 1) */
 } MapAcc;
 
 static void map_add(Ev *ev, MapAcc *m, Span at, double v)
 {
     if (m->n >= BLD_MAX_MAP)
         ev_error(ev, at, "%s has more than %d entries", m->name, BLD_MAX_MAP);
-    if (m->n > 0 && v < m->value[m->n - 1])
-        ev_error(ev, at, "%s entries must be in ascending order (%g after %g)", m->name, v,
-                 m->value[m->n - 1]);
+    if (m->n > 0 && v < m->value[m->n - 1] && !m->weights) {
+        /* POV-Ray accepts these (woods.inc has some) and searches the entries in order */
+        char msg[160];
+        snprintf(msg, sizeof msg, "%s entries are not in ascending order (%g after %g)", m->name,
+                 v, m->value[m->n - 1]);
+        bld_warn_once(ev, BLD_WARN_MAP_ORDER, at, msg);
+    }
     m->value[m->n] = v;
 }
 
@@ -396,6 +427,7 @@ static int map_is_kw(int kw, int what)
     case MAP_COLOR: return kw == K_color_map || kw == K_colour_map;
     case MAP_PIGMENT: return kw == K_pigment_map;
     case MAP_NORMAL: return kw == K_normal_map;
+    case MAP_TEXTURE: return kw == K_texture_map;
     default: return kw == K_slope_map;
     }
 }
@@ -420,7 +452,7 @@ static void map_block(Ev *ev, const Ast *block, MapAcc *m, int depth)
             ev_error(ev, it->span, "expected a [ ] entry in %s", m->name);
         EvCursor e;
         ev_cursor_init(ev, &e, it);
-        double v = ev_next_float(ev, &e);
+        double v = (m->weights && !next_is_expr(ev, &e)) ? 1.0 : ev_next_float(ev, &e);
         Value x;
         map_add(ev, m, it->span, v);
         switch (m->what) {
@@ -442,6 +474,9 @@ static void map_block(Ev *ev, const Ast *block, MapAcc *m, int depth)
             break;
         case MAP_NORMAL:    /* [v NORMAL_BODY] */
             m->sub[m->n++] = bld_normal_body(ev, &e, NULL);
+            break;
+        case MAP_TEXTURE:   /* [v TEXTURE_BODY] */
+            m->sub[m->n++] = bld_texture_body(ev, &e);
             break;
         default: {
             V3 s = ev_next_vector(ev, &e);
@@ -467,11 +502,13 @@ static RtBlendMap color_map(Ev *ev, const Ast *block)
 }
 
 /* pigment_map / normal_map: values and sub-pigments or sub-normals */
-static int sub_map(Ev *ev, const Ast *block, int what, const double **values, const void ***subs)
+static int sub_map(Ev *ev, const Ast *block, int what, const double **values, const void ***subs,
+                   int weights)
 {
     MapAcc *m = bld_alloc(ev, sizeof *m);
     m->what = what;
-    m->name = what == MAP_PIGMENT ? "pigment_map" : "normal_map";
+    m->weights = weights;
+    m->name = what == MAP_PIGMENT ? "pigment_map" : what == MAP_NORMAL ? "normal_map" : "texture_map";
     map_block(ev, block, m, 0);
     double *v = bld_alloc(ev, sizeof *v * (size_t)(m->n ? m->n : 1));
     const void **s = bld_alloc(ev, sizeof *s * (size_t)(m->n ? m->n : 1));
@@ -620,7 +657,8 @@ int bld_pigment_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgPigment *p, i
     if (it->kind == A_BLOCK && it->op == K_pigment_map) {
         RtPigmentPattern *pp = pig_pattern_own(ev, p, owned);
         const void **subs;
-        pp->nsub = sub_map(ev, it, MAP_PIGMENT, &pp->sub_value, &subs);
+        pp->nsub = sub_map(ev, it, MAP_PIGMENT, &pp->sub_value, &subs,
+                           pp->pat.kind == RT_PAT_AVERAGE);
         pp->sub = (const RgPigment *const *)subs;
         pp->cmap.n = 0;
         return 1;
@@ -636,7 +674,7 @@ int bld_pigment_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgPigment *p, i
             rt_pattern_init(&tmp.pat, RT_PAT_PLAIN);
             pat = &tmp.pat;
         }
-        if (!pattern_mod(ev, c, it, pat)) return 0;
+        if (!pattern_mod(ev, c, it, pat, &p->xf)) return 0;
         if (p->kind == RG_PIG_PATTERN && p->pattern && !*owned) {
             RtPigmentPattern *pp = pig_pattern_own(ev, p, owned);
             *pp = tmp;
@@ -676,8 +714,6 @@ int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int
     if ((it->kind == A_KW || (it->kind == A_BLOCK && (it->op == K_slope || it->op == K_pigment_pattern)))
         && bld_pattern_kind(it->op) >= 0 && it->op != K_object) {
         RtNormalPattern *np = nrm_pattern_own(ev, n, owned);
-        double old_amount = n->amount;
-        int had = n->kind != 0;
         pattern_start(ev, c, it, &np->pat);
         n->kind = it->op;
         if (it->op == K_facets) {
@@ -691,8 +727,7 @@ int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int
                 else np->facets_metric = v;
             }
         }
-        if (next_is_expr(ev, c)) n->amount = ev_next_float(ev, c);
-        else n->amount = had ? old_amount : 0.5;
+        if (next_is_expr(ev, c)) n->amount = ev_next_float(ev, c);   /* else kept (0.5 when new) */
         /* normal lists (checker normal {..} normal {..}) */
         int nd = rt_pattern_discrete_count(np->pat.kind);
         if (nd > 0) {
@@ -725,7 +760,8 @@ int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int
     if (it->kind == A_BLOCK && it->op == K_normal_map) {
         RtNormalPattern *np = nrm_pattern_own(ev, n, owned);
         const void **subs;
-        np->nsub = sub_map(ev, it, MAP_NORMAL, &np->sub_value, &subs);
+        np->nsub = sub_map(ev, it, MAP_NORMAL, &np->sub_value, &subs,
+                           np->pat.kind == RT_PAT_AVERAGE);
         np->sub = (const RgNormal *const *)subs;
         return 1;
     }
@@ -760,7 +796,7 @@ int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int
         if (n->pattern && *owned) pat = &((RtNormalPattern *)n->pattern)->pat;
         else if (n->pattern) { tmp = *(const RtNormalPattern *)n->pattern; pat = &tmp.pat; }
         else { rt_normal_pattern_init(&tmp, RT_PAT_PLAIN); pat = &tmp.pat; }
-        if (!pattern_mod(ev, c, it, pat)) return 0;
+        if (!pattern_mod(ev, c, it, pat, &n->xf)) return 0;
         if (n->pattern && !*owned) *nrm_pattern_own(ev, n, owned) = tmp;
         return 1;
     }
@@ -775,4 +811,95 @@ void bld_normal_pattern_done(Ev *ev, RgNormal *n, int owned)
     if (np->pat.noise_generator == 0) np->pat.noise_generator = RT_NOISE_RANGE_CORRECTED;
     np->pat.nwaves = ev->scene->globals.number_of_waves > 0 ? ev->scene->globals.number_of_waves : 10;
     if (np->pat.kind == RT_PAT_PLAIN && np->nsub == 0) n->pattern = NULL;   /* modifiers only */
+}
+
+/* ---- textures (texture_map, texture lists) ------------------------------------------------- */
+
+static RtTextureMap *tex_map_own(Ev *ev, RgTexture *t, int *owned)
+{
+    if (t->tmap && *owned) return (RtTextureMap *)t->tmap;
+    RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+    if (t->tmap) *tm = *(const RtTextureMap *)t->tmap;
+    else {
+        rt_pattern_init(&tm->pat, RT_PAT_PLAIN);
+        tm->pat.noise_generator = 0;
+        RgTexture *d = bld_default_texture(ev);
+        t->pigment = d->pigment;     /* unused by the tracer; keeps the fields non-NULL */
+        t->normal = NULL;
+        t->finish = d->finish;
+        t->next_layer = NULL;
+    }
+    t->tmap = tm;
+    *owned = 1;
+    return tm;
+}
+
+int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, int *owned)
+{
+    if ((it->kind == A_KW || (it->kind == A_BLOCK && (it->op == K_slope || it->op == K_pigment_pattern)))
+        && bld_pattern_kind(it->op) >= 0 && it->op != K_object && it->op != K_average) {
+        RtTextureMap *tm = tex_map_own(ev, t, owned);
+        pattern_start(ev, c, it, &tm->pat);
+        int nd = rt_pattern_discrete_count(tm->pat.kind);
+        if (nd > 0) {
+            const RgTexture **subs = bld_alloc(ev, sizeof *subs * (size_t)nd);
+            double *vals = bld_alloc(ev, sizeof *vals * (size_t)nd);
+            int k = 0;
+            const Ast *q;
+            Value v;
+            while (k < nd && (q = ev_peek(ev, c))) {
+                if (q->kind == A_BLOCK && q->op == K_texture) {
+                    ev_next(ev, c);
+                    subs[k++] = bld_texture(ev, q);
+                } else if (bld_peek_value_of(ev, c, V_TEXTURE, &v)) {
+                    subs[k++] = v.u.tex;
+                } else break;
+            }
+            if (k > 0) {
+                for (int i = 0; i < nd; i++) {
+                    vals[i] = i;
+                    if (i >= k) subs[i] = bld_default_texture(ev);
+                }
+                tm->n = nd;
+                tm->value = vals;
+                tm->tex = subs;
+            }
+        }
+        return 1;
+    }
+    if (it->kind == A_BLOCK && it->op == K_texture_map) {
+        RtTextureMap *tm = tex_map_own(ev, t, owned);
+        const void **subs;
+        tm->n = sub_map(ev, it, MAP_TEXTURE, &tm->value, &subs, 0);
+        tm->tex = (const RgTexture *const *)subs;
+        return 1;
+    }
+    if (t->tmap && (it->kind == A_KW || it->kind == A_BLOCK)) {
+        RtTextureMap *tm = tex_map_own(ev, t, owned);
+        return pattern_mod(ev, c, it, &tm->pat, &tm->xf);
+    }
+    return 0;
+}
+
+void bld_texture_pattern_done(Ev *ev, RgTexture *t, int owned, Span at)
+{
+    if (!t->tmap || !owned) return;
+    RtTextureMap *tm = (RtTextureMap *)t->tmap;
+    if (tm->pat.noise_generator == 0) tm->pat.noise_generator = ev->scene->globals.noise_generator;
+    if (tm->pat.noise_generator == 0) tm->pat.noise_generator = RT_NOISE_RANGE_CORRECTED;
+    tm->pat.nwaves = ev->scene->globals.number_of_waves > 0 ? ev->scene->globals.number_of_waves : 10;
+    if (tm->n == 0) ev_error(ev, at, "a texture pattern needs a texture_map or a texture list");
+}
+
+/* A texture map moved by t: its pattern and every texture in it. */
+const void *bld_pattern_xf_texmap(Ev *ev, const void *tmap, const Xform *t)
+{
+    const RtTextureMap *om = tmap;
+    RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+    *tm = *om;
+    bld_xf_apply(ev, &tm->xf, t);
+    const RgTexture **subs = bld_alloc(ev, sizeof *subs * (size_t)(om->n ? om->n : 1));
+    for (int i = 0; i < om->n; i++) subs[i] = bld_xf_texture(ev, om->tex[i], t);
+    tm->tex = subs;
+    return tm;
 }

@@ -1,5 +1,6 @@
-/* bld_scene.c — camera (POV-Ray 3.7 rules), light_source, global_settings, background, and the
- * builder entry points (bld_init, bld_toplevel, bld_block_value, bld_finish). */
+/* bld_scene.c — camera, light_source, global_settings, background and the builder entry points. */
+/* The entry points: bld_init, bld_toplevel, bld_block_value, bld_finish; cameras follow the
+ * POV-Ray 3.7 rules. */
 #include <math.h>
 #include <string.h>
 #include "eval/bld.h"
@@ -101,6 +102,53 @@ static void ortho_resize(BldCamera *cam)
 
 static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at);
 
+/* The next camera item: a transform (*is_xf set, *step filled) or a keyword; normal blocks
+ * are skipped with a warning, anything else is an error. NULL at the end of the block. */
+static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf)
+{
+    const Ast *it;
+    while ((it = ev_next(ev, c))) {
+        if ((*is_xf = bld_xform_item(ev, c, it, step)))
+            return it;
+        if (it->kind == A_BLOCK && it->op == K_normal) {
+            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+            continue;
+        }
+        if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
+        return it;
+    }
+    return NULL;
+}
+
+/* The camera keywords both item orders treat alike (the type, location, direction, sky and
+ * the unsupported ones); 1 when `it` was one of them. */
+static int camera_common_item(Ev *ev, EvCursor *c, const Ast *it, BldCamera *cam)
+{
+    switch (it->op) {
+    case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; return 1;
+    case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; return 1;
+    case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
+    case K_spherical: case K_cylinder: case K_mesh_camera:
+        ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
+    case K_location: cam->location = ev_next_vector(ev, c); return 1;
+    case K_direction: cam->direction = ev_next_vector(ev, c); return 1;
+    case K_sky: cam->sky = ev_next_vector(ev, c); return 1;
+    case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
+    case K_variance: {
+        ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
+                   kw_name(it->op));
+        const Ast *q;
+        while ((q = ev_peek(ev, c)) && ev_is_expr(q)) {
+            Value skip;
+            ev_next(ev, c);
+            ev_eval(ev, q, &skip);
+        }
+        return 1;
+    }
+    default: return 0;
+    }
+}
+
 /* #version < 3.5: POV-Ray applies camera items immediately, in the order written (angle
  * uses the right vector given so far, look_at the vectors given so far, transforms move
  * what exists; orthographic resizes right/up at once). */
@@ -108,27 +156,19 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
 {
     const Ast *it;
     Xform step;
-    while ((it = ev_next(ev, c))) {
-        if (bld_xform_item(ev, c, it, &step)) {
+    int is_xf;
+    while ((it = next_camera_item(ev, c, &step, &is_xf))) {
+        if (is_xf) {
             camera_transform(cam, &step);
             continue;
         }
-        if (it->kind == A_BLOCK && it->op == K_normal) {
-            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+        if (camera_common_item(ev, c, it, cam)) {
+            if (it->op == K_orthographic) ortho_resize(cam);
             continue;
         }
-        if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
         switch (it->op) {
-        case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; break;
-        case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; ortho_resize(cam); break;
-        case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
-        case K_spherical: case K_cylinder: case K_mesh_camera:
-            ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
-        case K_location: cam->location = ev_next_vector(ev, c); break;
-        case K_direction: cam->direction = ev_next_vector(ev, c); break;
         case K_up: cam->up = ev_next_vector(ev, c); break;
         case K_right: cam->right = ev_next_vector(ev, c); break;
-        case K_sky: cam->sky = ev_next_vector(ev, c); break;
         case K_look_at: {
             V3 p = ev_next_vector(ev, c);
             apply_look_at(ev, cam, p, c->last, 0);
@@ -143,18 +183,6 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
                 cam->direction = v3_scale(v3_norm(cam->direction), dl);
             }
             cam->angle = a;
-            break;
-        }
-        case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
-        case K_variance: {
-            ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
-                       kw_name(it->op));
-            const Ast *q;
-            while ((q = ev_peek(ev, c)) && ev_is_expr(q)) {
-                Value skip;
-                ev_next(ev, c);
-                ev_eval(ev, q, &skip);
-            }
             break;
         }
         default: bld_unexpected(ev, it, "camera");
@@ -216,27 +244,17 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
     Span angle_at = block->span, look_at_span = block->span;
     V3 look_at = cam->look_at;
     const Ast *it;
-    while ((it = ev_next(ev, &c))) {
-        if (bld_xform_item(ev, &c, it, &step)) {
+    int is_xf;
+    while ((it = next_camera_item(ev, &c, &step, &is_xf))) {
+        if (is_xf) {
             xf_compose(&acc, &acc, &step);
             continue;
         }
-        if (it->kind == A_BLOCK && it->op == K_normal) {
-            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+        if (camera_common_item(ev, &c, it, cam))
             continue;
-        }
-        if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
         switch (it->op) {
-        case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; break;
-        case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; break;
-        case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
-        case K_spherical: case K_cylinder: case K_mesh_camera:
-            ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
-        case K_location: cam->location = ev_next_vector(ev, &c); break;
-        case K_direction: cam->direction = ev_next_vector(ev, &c); break;
         case K_up: cam->up = ev_next_vector(ev, &c); had_up = 1; break;
         case K_right: cam->right = ev_next_vector(ev, &c); had_right = 1; break;
-        case K_sky: cam->sky = ev_next_vector(ev, &c); break;
         case K_look_at:
             look_at = ev_next_vector(ev, &c);
             look_at_span = c.last;
@@ -249,18 +267,6 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
             if (angle < 0) ev_error(ev, angle_at, "camera angle must not be negative");
             had_angle = 1;
             break;
-        case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
-        case K_variance: {
-            ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
-                       kw_name(it->op));
-            const Ast *q;
-            while ((q = ev_peek(ev, &c)) && ev_is_expr(q)) {
-                Value skip;
-                ev_next(ev, &c);
-                ev_eval(ev, q, &skip);
-            }
-            break;
-        }
         default: bld_unexpected(ev, it, "camera");
         }
     }
@@ -552,12 +558,13 @@ void bld_toplevel(Ev *ev, const Ast *block)
         ev->bld->cam_given = 1;
         return;
     case K_global_settings: global_settings(ev, block); return;
+    case K_sky_sphere: bld_sky_sphere(ev, block); return;      /* eval/bld_material.c */
     case K_default:   /* old syntax, still accepted by POV-Ray 3.7 */
         ev_warning(ev, block->span, "'default' should be '#default'");
         bld_default(ev, block);
         return;
     case K_background: background(ev, block); return;
-    case K_sky_sphere: case K_fog: case K_rainbow: case K_media:
+    case K_fog: case K_rainbow: case K_media:
         ev_error(ev, block->span, "%s is not supported yet", kw_name(block->op));
     default: break;
     }

@@ -1,5 +1,5 @@
-/* bld_xform.c — translate/rotate/scale/matrix/transform{}/inverse items and their application
- * to objects, textures, pigments, normals and lights (cameras: see bld_scene.c). */
+/* bld_xform.c — transform items (translate/rotate/scale/matrix/transform{}/inverse) and applying them. */
+/* They apply to objects, textures, pigments, normals and lights (cameras: see bld_scene.c). */
 #include <math.h>
 #include <string.h>
 #include "eval/bld.h"
@@ -128,6 +128,7 @@ RgTexture *bld_xf_texture(Ev *ev, const RgTexture *tex, const Xform *t)
     if (!tex) return NULL;
     RgTexture *r = bld_alloc(ev, sizeof *r);
     *r = *tex;
+    if (r->tmap) r->tmap = bld_pattern_xf_texmap(ev, r->tmap, t);   /* texture maps */
     if (r->pigment) r->pigment = bld_xf_pigment(ev, r->pigment, t);
     if (r->normal) r->normal = bld_xf_normal(ev, r->normal, t);
     r->next_layer = bld_xf_texture(ev, tex->next_layer, t);

@@ -30,30 +30,32 @@ static V3 AV(Ev *ev, const Ast *e, int i)
     return ev_value_to_vector(ev, e->kids[i]->span, &v);
 }
 
+/* Argument i into *v; it must be of kind k ("a string" etc. names it in the error). */
+static void arg_of(Ev *ev, const Ast *e, int i, VKind k, const char *what, Value *v)
+{
+    ev_eval(ev, e->kids[i], v);
+    if (v->kind != k)
+        ev_error(ev, e->kids[i]->span, "expected %s, not %s", what, ev_value_desc(v));
+}
+
 static const EvString *AS(Ev *ev, const Ast *e, int i)
 {
     Value v;
-    ev_eval(ev, e->kids[i], &v);
-    if (v.kind != V_STRING)
-        ev_error(ev, e->kids[i]->span, "expected a string, not %s", ev_value_desc(&v));
+    arg_of(ev, e, i, V_STRING, "a string", &v);
     return v.u.s;
 }
 
 static RgObject *AO(Ev *ev, const Ast *e, int i)
 {
     Value v;
-    ev_eval(ev, e->kids[i], &v);
-    if (v.kind != V_OBJECT)
-        ev_error(ev, e->kids[i]->span, "expected an object, not %s", ev_value_desc(&v));
+    arg_of(ev, e, i, V_OBJECT, "an object", &v);
     return v.u.obj;
 }
 
 static EvArray *AA(Ev *ev, const Ast *e, int i)
 {
     Value v;
-    ev_eval(ev, e->kids[i], &v);
-    if (v.kind != V_ARRAY)
-        ev_error(ev, e->kids[i]->span, "expected an array, not %s", ev_value_desc(&v));
+    arg_of(ev, e, i, V_ARRAY, "an array", &v);
     return v.u.a;
 }
 
@@ -236,33 +238,27 @@ static int new_stream(Ev *ev, double seedf)
     return c->nrng++;
 }
 
+/* The float functions of one float that are the C library's. */
+static const struct { KwId kw; double (*fn)(double); } libm1[] = {
+    {K_abs, fabs}, {K_acos, acos}, {K_acosh, acosh}, {K_asin, asin}, {K_asinh, asinh},
+    {K_atan, atan}, {K_atanh, atanh}, {K_ceil, ceil}, {K_cos, cos}, {K_cosh, cosh},
+    {K_exp, exp}, {K_floor, floor}, {K_int, trunc}, {K_ln, log}, {K_log, log10},
+    {K_sin, sin}, {K_sinh, sinh}, {K_sqrt, sqrt}, {K_tan, tan}, {K_tanh, tanh},
+};
+
 void ev_builtin(Ev *ev, const Ast *e, Value *out)
 {
     double r;
+    for (size_t i = 0; i < sizeof libm1 / sizeof *libm1; i++)
+        if (e->op == (int)libm1[i].kw) {
+            nargs(ev, e, 1, 1);
+            ev_set_float(out, libm1[i].fn(A(ev, e, 0)));
+            return;
+        }
     switch (e->op) {
-    case K_abs: nargs(ev, e, 1, 1); r = fabs(A(ev, e, 0)); break;
-    case K_acos: nargs(ev, e, 1, 1); r = acos(A(ev, e, 0)); break;
-    case K_acosh: nargs(ev, e, 1, 1); r = acosh(A(ev, e, 0)); break;
-    case K_asin: nargs(ev, e, 1, 1); r = asin(A(ev, e, 0)); break;
-    case K_asinh: nargs(ev, e, 1, 1); r = asinh(A(ev, e, 0)); break;
-    case K_atan: nargs(ev, e, 1, 1); r = atan(A(ev, e, 0)); break;
     case K_atan2: nargs(ev, e, 2, 2); r = atan2(A(ev, e, 0), A(ev, e, 1)); break;
-    case K_atanh: nargs(ev, e, 1, 1); r = atanh(A(ev, e, 0)); break;
-    case K_ceil: nargs(ev, e, 1, 1); r = ceil(A(ev, e, 0)); break;
-    case K_cos: nargs(ev, e, 1, 1); r = cos(A(ev, e, 0)); break;
-    case K_cosh: nargs(ev, e, 1, 1); r = cosh(A(ev, e, 0)); break;
     case K_degrees: nargs(ev, e, 1, 1); r = A(ev, e, 0) / 3.1415926535897932384626 * 180.0; break;
     case K_radians: nargs(ev, e, 1, 1); r = A(ev, e, 0) * 3.1415926535897932384626 / 180.0; break;
-    case K_exp: nargs(ev, e, 1, 1); r = exp(A(ev, e, 0)); break;
-    case K_floor: nargs(ev, e, 1, 1); r = floor(A(ev, e, 0)); break;
-    case K_int: nargs(ev, e, 1, 1); r = trunc(A(ev, e, 0)); break;
-    case K_ln: nargs(ev, e, 1, 1); r = log(A(ev, e, 0)); break;
-    case K_log: nargs(ev, e, 1, 1); r = log10(A(ev, e, 0)); break;
-    case K_sin: nargs(ev, e, 1, 1); r = sin(A(ev, e, 0)); break;
-    case K_sinh: nargs(ev, e, 1, 1); r = sinh(A(ev, e, 0)); break;
-    case K_sqrt: nargs(ev, e, 1, 1); r = sqrt(A(ev, e, 0)); break;
-    case K_tan: nargs(ev, e, 1, 1); r = tan(A(ev, e, 0)); break;
-    case K_tanh: nargs(ev, e, 1, 1); r = tanh(A(ev, e, 0)); break;
     case K_pow: nargs(ev, e, 2, 2); r = pow(A(ev, e, 0), A(ev, e, 1)); break;
     case K_div: {
         nargs(ev, e, 2, 2);

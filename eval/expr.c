@@ -1,5 +1,5 @@
-/* expr.c — expression evaluation: literals, identifiers, operators with POV's promotion rules,
- * dot access, colour prefixes, array literals and indexing, calls. */
+/* expr.c — expression evaluation: literals, identifiers, operators, dot access, indexing, calls. */
+/* Operators follow POV's promotion rules; also colour prefixes and array literals. */
 #include <string.h>
 #include <math.h>
 #include <time.h>

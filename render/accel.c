@@ -13,7 +13,27 @@
 
 /* A top-level entry: object o placed by pxf (o's parent space -> world; NULL = identity);
  * flags: o's ray-visibility flags ORed with those of the unions it was flattened out of. */
-typedef struct Entry { const RgObject *o; const Xform *pxf; unsigned flags; } Entry;
+typedef struct Entry {
+    const RgObject *o;
+    const Xform *pxf;
+    unsigned flags;
+    const RtShapeOps *ops;  /* a plain quadric-family primitive (no xf, clip, bound): tested here
+                             * directly, as rt_obj_nearest would; NULL: through rt_obj_nearest */
+} Entry;
+
+/* What rt_obj_nearest does for a primitive without transform, clip or bound, inlined. */
+static const RtShapeOps *direct_ops(const RgObject *o)
+{
+    if (o->xf || o->nclip || o->nbound)
+        return NULL;
+    switch (o->kind) {
+    case RG_SPHERE: case RG_BOX: case RG_PLANE: case RG_CYLINDER: case RG_CONE: case RG_DISC:
+    case RG_QUADRIC: case RG_TORUS:
+        return rt_shape_ops(o->kind);
+    default:
+        return NULL;
+    }
+}
 
 typedef struct StatSlot {
     _Atomic uint64_t rays, node_visits, prim_tests;
@@ -60,7 +80,7 @@ static bool entry_bounds(const Entry *e, V3 *lo, V3 *hi)
 
 static void add_entry(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flags)
 {
-    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK)};
+    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK), direct_ops(o)};
     V3 lo, hi;
     if (entry_bounds(&e, &lo, &hi)) {
         Entry *nb = grow(a->bounded, &a->capb, a->nbounded + 1, sizeof *nb);
@@ -165,6 +185,10 @@ typedef struct Query {
     const Xform *best_pxf;
     uint64_t tests;
     bool any;               /* rt_occluded: the first hit ends the query */
+    /* best came from a direct entry: its normal is computed at the end (from these) */
+    const Entry *best_direct;
+    V3 best_lo, best_ld;
+    int best_sub;
 } Query;
 
 static void test_entry(Query *q, const Entry *e, double *tmax)
@@ -176,11 +200,39 @@ static void test_entry(Query *q, const Entry *e, double *tmax)
         o = xf_inv_point(e->pxf, o);
         d = xf_inv_dir(e->pxf, d);
     }
+    if (e->ops) {
+        const RtShapeOps *ops = e->ops;
+        RtRoot r[RT_SH_MAX_ROOTS];
+        q->tests++;
+        int n = ops->isect(e->o, o, d, d_max(q->tmin, ops->tol), *tmax, r);
+        if (n <= 0)
+            return;
+        int k = 0;                  /* the first of the sorted roots: the smallest, the first
+                                     * one listed among equals */
+        for (int i = 1; i < n; i++)
+            if (r[i].t < r[k].t)
+                k = i;
+        if (!(r[k].t < *tmax))
+            return;
+        *tmax = r[k].t;
+        q->best.t = r[k].t;
+        q->best.obj = e->o;
+        q->best_pxf = e->pxf;
+        q->best_direct = e;
+        q->best_lo = o;
+        q->best_ld = d;
+        q->best_sub = r[k].sub;
+        q->found = true;
+        if (q->any)
+            *tmax = -HUGE_VAL;
+        return;
+    }
     RtIsect h;
     if (rt_obj_nearest(q->a->geom, e->o, o, d, q->tmin, *tmax, q->skip, &h, &q->tests) && h.t < *tmax) {
         *tmax = h.t;
         q->best = h;
         q->best_pxf = e->pxf;
+        q->best_direct = NULL;
         q->found = true;
         if (q->any)
             *tmax = -HUGE_VAL;      /* no box passes the slab test any more: traversal ends */
@@ -217,6 +269,7 @@ bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, u
     q.best_pxf = NULL;
     q.tests = 0;
     q.any = true;
+    q.best_direct = NULL;
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;
     uint64_t visits = 0;
@@ -241,6 +294,7 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     q.best_pxf = NULL;
     q.tests = 0;
     q.any = false;
+    q.best_direct = NULL;
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
     for (int i = 0; i < a->nunbounded; i++)
@@ -250,6 +304,12 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
 
     if (!q.found)
         return false;
+    if (q.best_direct) {
+        /* rt_obj_nearest's normal for a primitive: outward, flipped by inverse */
+        const Entry *e = q.best_direct;
+        V3 nn = e->ops->normal(e->o, v3_madd(q.best_lo, q.best_ld, q.best.t), q.best_sub);
+        q.best.n = (e->o->flags & RG_INVERSE) ? v3_neg(nn) : nn;
+    }
     V3 n = q.best.n;
     if (q.best_pxf)
         n = xf_normal(q.best_pxf, n);

@@ -68,7 +68,7 @@ RtRGB rt_light_ray(const RgLight *l, const RtLightPre *pre, V3 p, V3 *dir, doubl
 static bool texture_opaque(const RgTexture *tx)
 {
     for (; tx; tx = tx->next_layer)
-        if (rt_pigment_may_transmit(tx->pigment))
+        if (tx->tmap || rt_pigment_may_transmit(tx->pigment))   /* texture maps: not known */
             return false;
     return true;
 }

@@ -50,6 +50,11 @@ int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, doubl
 /* Number of faces the ray o + t d (t > tmin) crosses (all of them, for inside tests). */
 int rt_mesh_count(const RtMesh *m, V3 o, V3 d, double tmin);
 
+/* The face of m that object-space point p lies on (nearest when it is on none exactly), with
+ * the barycentric weights of its vertices f[0], f[1], f[2] in w (clamped to the face, summing
+ * to 1); -1 for an empty mesh. Used for mesh2's three-texture (per-vertex) interpolation. */
+int rt_mesh_locate(const RtMesh *m, V3 p, double w[3]);
+
 /* Normal of face `face` at p (object space): the geometric one for flat faces, else the
  * vertex normals interpolated barycentrically (not unit). */
 V3 rt_mesh_normal(const RtMesh *m, uint32_t face, V3 p);

@@ -231,4 +231,17 @@ void rt_normal_pattern_init(RtNormalPattern *np, RtPatKind kind);
  * normalisation). NULL or a normal without pattern data returns n unchanged. */
 V3 rt_normal_perturb(const RgNormal *nrm, V3 world_point, V3 n, const RtPatCtx *ctx);
 
+/* ---- texture maps (RgTexture.tmap; added by the textures builder) -------------------- */
+
+/* texture_map and the checker/hexagon/brick/... texture lists: the pattern (with its head
+ * transform xf, pattern space -> world) picks or blends the n textures (values ascending; the
+ * lists use 0, 1, 2, ...). The textures are evaluated at the world point, as POV-Ray does. */
+typedef struct RtTextureMap {
+    RtPattern pat;
+    Xform *xf;
+    int n;
+    const double *value;
+    const RgTexture *const *tex;
+} RtTextureMap;
+
 #endif

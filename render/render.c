@@ -39,6 +39,10 @@ typedef struct Needs { int reflect, transmit; } Needs;
 static void needs_texture(const RgTexture *tx, Needs *n)
 {
     for (; tx; tx = tx->next_layer) {
+        if (tx->tmap) {                 /* texture map: assume the worst */
+            n->reflect = n->transmit = 1;
+            continue;
+        }
         const RgFinish *f = tx->finish;
         if (f) {
             RgColor a = f->reflection_max, b = f->reflection_min;

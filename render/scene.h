@@ -60,6 +60,8 @@ struct RgTexture {
     RgNormal *normal;       /* NULL: no perturbation */
     RgFinish *finish;       /* never NULL once built */
     RgTexture *next_layer;  /* layered textures: the layer below this one, or NULL */
+    const void *tmap;       /* texture_map / texture list (an RtTextureMap, render/pattern.h):
+                             * when set, this texture is that map and the other fields are unused */
 };
 
 typedef struct RgInterior {
@@ -178,6 +180,10 @@ typedef struct RgScene {
     int background_set;
     RgGlobals globals;
     void *arena;                /* owner of everything above (freed with the scene) */
+    const RgPigment *const *sky;    /* sky_sphere pigments in source order (the last is in front), or NULL */
+    int nsky;
+    Xform *sky_xf;                  /* sky_sphere transforms (ray direction -> pigment space), or NULL */
+    RgColor sky_emission;           /* sky_sphere emission (POV-Ray default rgb 1) */
 } RgScene;
 
 #endif

@@ -331,9 +331,49 @@ static RtRGB fade(const RgInterior *in, double depth, int need_power)
 
 typedef struct LayerRefl { double weight; RtRGB reflec; double reflex; const RgFinish *f; } LayerRefl;
 
+/* texture_map / texture list: the one or two textures at p and their weights (POV's
+ * Determine_Textures for a pattern texture). Returns how many. */
+static int tmap_pick(const RgTexture *tex, V3 p, V3 n, V3 dir, const RgTexture **a,
+                     const RgTexture **b, double *wa, double *wb)
+{
+    const RtTextureMap *m = tex->tmap;
+    V3 q = m->xf ? xf_inv_point(m->xf, p) : p;
+    RtPatCtx pc = {1, n, p, 1, dir};
+    double v = rt_pattern_eval_ctx(&m->pat, q, &pc);
+    if (rt_pattern_discrete_count(m->pat.kind) > 0) {
+        int i = (int)v;
+        i = i < 0 ? 0 : i >= m->n ? m->n - 1 : i;
+        *a = m->tex[i];
+        return 1;
+    }
+    int ip, in;
+    rt_blend_search(m->value, m->n, sizeof(double), v, &ip, &in, wa, wb);
+    if (ip == in) {
+        *a = m->tex[in];
+        return 1;
+    }
+    *a = m->tex[ip];
+    *b = m->tex[in];
+    return 2;
+}
+
 void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, V3 rawn,
               double weight, RtSample *out)
 {
+    if (tex && tex->tmap) {
+        const RgTexture *ta, *tb;
+        double wa = 1, wb = 0;
+        if (tmap_pick(tex, hit->p, rawn, ray->r.d, &ta, &tb, &wa, &wb) == 1) {
+            rt_shade(t, ray, hit, ta, rawn, weight, out);
+            return;
+        }
+        RtSample sa = {rgb1(0), 0}, sb = {rgb1(0), 0};
+        rt_shade(t, ray, hit, ta, rawn, weight * wa, &sa);
+        rt_shade(t, ray, hit, tb, rawn, weight * wb, &sb);
+        out->c = rgb_add(out->c, rgb_add(rgb_scale(sa.c, wa), rgb_scale(sb.c, wb)));
+        out->t += wa * sa.t + wb * sb.t;
+        return;
+    }
     const RtCtx *c = t->c;
     const RgObject *o = hit->obj;
     const void *id;
@@ -438,6 +478,14 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
 RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *in_id,
                         const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth)
 {
+    if (tex && tex->tmap) {
+        const RgTexture *ta, *tb;
+        double wa = 1, wb = 0;
+        if (tmap_pick(tex, ipoint, rawn, dir, &ta, &tb, &wa, &wb) == 1)
+            return rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth);
+        return rgb_add(rgb_scale(rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth), wa),
+                       rgb_scale(rt_shadow_texture(tb, in, in_id, ray_ins, ipoint, rawn, dir, depth), wb));
+    }
     RtRGB acc = rgb1(1.0);
     for (const RgTexture *ly = tex; ly; ly = ly->next_layer) {
         RgColor pc;

@@ -15,6 +15,7 @@
 
 /* Faces are partitioned by value (not through an index array), so every pass over a node
  * reads memory sequentially. */
+/* c: the centroid doubled (lo + hi), all the split decisions need. */
 typedef struct Prim { float bb[6]; float c[3]; uint32_t id; } Prim;
 
 typedef struct Bld {
@@ -213,7 +214,9 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     if (n == 0) return 0;
     Bld B;
     B.pr = malloc((size_t)n * sizeof *B.pr);
-    B.nodes = malloc((size_t)(2 * n + 2) * sizeof *B.nodes);
+    /* nodes go straight into long-lived memory: a big arena block is a fresh mapping, so the
+     * unused tail of the 2n + 2 worst case is never touched (no copy, no extra RSS) */
+    B.nodes = alloc(ctx, (size_t)(2 * n + 2) * sizeof *B.nodes);
     if (!B.pr || !B.nodes) goto oom;
     for (uint32_t i = 0; i < n; i++) {
         const float *a = m->v[m->f[i][0]], *b = m->v[m->f[i][1]], *c = m->v[m->f[i][2]];
@@ -240,11 +243,8 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
         memcpy(m->fn, nf, (size_t)n * sizeof *nf);
     }
     free(nf);
-    m->nodes = alloc(ctx, (size_t)B.nnodes * sizeof *m->nodes);
-    if (!m->nodes) goto oom;
-    memcpy(m->nodes, B.nodes, (size_t)B.nnodes * sizeof *m->nodes);
+    m->nodes = B.nodes;
     m->nnodes = B.nnodes;
-    free(B.nodes);
     free(B.pr);
     for (uint32_t i = 0; i < m->nnodes; i++) {      /* round the float bounds outward */
         RtMeshNode *nd = &m->nodes[i];
@@ -258,7 +258,7 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     m->hi = v3(m->nodes[0].hi[0], m->nodes[0].hi[1], m->nodes[0].hi[2]);
     return 0;
 oom:
-    free(B.pr); free(B.nodes);
+    free(B.pr);
     return -1;
 }
 
@@ -461,3 +461,51 @@ static bool mesh_bounds(const RgObject *o, V3 *lo, V3 *hi)
 }
 
 const RtShapeOps rt_shape_mesh = {mesh_isect, mesh_normal, mesh_inside, mesh_bounds, MESH_TOL};
+
+/* ---- point location (per-vertex texture weights) --------------------------------------------- */
+
+int rt_mesh_locate(const RtMesh *m, V3 p, double w[3])
+{
+    if (!m->nnodes) return -1;
+    uint32_t stack[STACK];
+    int sp = 0, best = -1;
+    double best_d = HUGE_VAL;
+    double q[3] = {p.x, p.y, p.z};
+    double eps = 1e-6 * (1.0 + fabs(p.x) + fabs(p.y) + fabs(p.z));
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const RtMeshNode *n = &m->nodes[stack[--sp]];
+        int in = 1;
+        for (int k = 0; k < 3 && in; k++)
+            in = q[k] >= n->lo[k] - eps && q[k] <= n->hi[k] + eps;
+        if (!in) continue;
+        if (!n->count) {
+            if (sp + 2 <= STACK) { stack[sp++] = n->idx; stack[sp++] = n->idx + 1; }
+            continue;
+        }
+        for (uint32_t i = n->idx; i < n->idx + n->count; i++) {
+            const uint32_t *f = m->f[i];
+            V3 a = fv(m->v[f[0]]), b = fv(m->v[f[1]]), c = fv(m->v[f[2]]);
+            V3 ng = v3_cross(v3_sub(b, a), v3_sub(c, a));
+            double nn = v3_dot(ng, ng);
+            if (!(nn > 0)) continue;
+            double l0 = v3_dot(v3_cross(v3_sub(c, b), v3_sub(p, b)), ng) / nn;
+            double l1 = v3_dot(v3_cross(v3_sub(a, c), v3_sub(p, c)), ng) / nn;
+            double l2 = 1.0 - l0 - l1;
+            /* distance outside the triangle (in barycentric units) plus off the plane */
+            double out = d_max(0.0, -l0) + d_max(0.0, -l1) + d_max(0.0, -l2);
+            double dist = fabs(v3_dot(v3_sub(p, a), ng)) / sqrt(nn) + out * sqrt(sqrt(nn));
+            if (dist < best_d) {
+                best_d = dist;
+                best = (int)i;
+                w[0] = d_max(0.0, l0); w[1] = d_max(0.0, l1); w[2] = d_max(0.0, l2);
+            }
+        }
+    }
+    if (best >= 0) {
+        double s = w[0] + w[1] + w[2];
+        if (s > 0) { w[0] /= s; w[1] /= s; w[2] /= s; }
+        else { w[0] = 1; w[1] = w[2] = 0; }
+    }
+    return best;
+}

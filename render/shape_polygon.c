@@ -12,9 +12,9 @@ bool rt_poly_inside2d(const RtPoly *p, double u, double v)
     for (int k = 0; k < p->nedges; k++) {
         double x0 = p->pt[2 * k][0], y0 = p->pt[2 * k][1];
         double x1 = p->pt[2 * k + 1][0], y1 = p->pt[2 * k + 1][1];
-        if ((y0 > v) != (y1 > v)) {
+        if ((y0 >= v) != (y1 >= v)) {           /* POV-Ray's tie rule: y >= v is above */
             double x = x0 + (v - y0) * (x1 - x0) / (y1 - y0);
-            if (u < x) in = !in;
+            if (u <= x) in = !in;
         }
     }
     return in;

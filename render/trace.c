@@ -80,6 +80,24 @@ static void sky(const RtCtx *c, const RtTRay *ray, RtSample *out)
     if (!ray->alpha_bg)
         bg.f = bg.t = 0.0;
     double att = 1.0 - bg.f - bg.t;
+    if (c->scene->nsky > 0) {
+        /* sky_sphere (POV-Ray 3.7): its pigments from the last to the first as filtering
+         * layers at the ray direction, then the background as one more layer */
+        const RgScene *s = c->scene;
+        V3 d = s->sky_xf ? xf_inv_point(s->sky_xf, ray->r.d) : ray->r.d;
+        RtRGB col = rgb1(0), fil = rgb1(1.0), em = rgb_of(s->sky_emission);
+        for (int i = s->nsky - 1; i >= 0; i--) {
+            RgColor pc;
+            rt_pigment(s->sky[i], d, NULL, &pc);
+            double a = 1.0 - pc.f - pc.t;
+            col = rgb_add(col, rgb_mul(rgb_mul(rgb_scale(rgb_of(pc), a), fil), em));
+            fil = rgb_mul(fil, rgb_add(rgb_scale(rgb_of(pc), pc.f), rgb1(pc.t)));
+        }
+        out->c = rgb_add(col, rgb_mul(rgb_scale(rgb_of(bg), att), fil));
+        fil = rgb_mul(fil, rgb_add(rgb_scale(rgb_of(bg), bg.f), rgb1(bg.t)));
+        out->t = d_min(1.0, fabs(rgb_grey(fil)));
+        return;
+    }
     out->c = rgb_scale(rgb_of(bg), att);
     out->t = d_min(1.0, fabs(rgb_grey(rgb_add(rgb_scale(rgb_of(bg), bg.f), rgb1(bg.t)))));
 }

@@ -197,37 +197,25 @@ void xf_invert(Xform *out, const Xform *t)
     *out = r;
 }
 
-V3 xf_point(const Xform *t, V3 p)
+/* The linear part of m applied to d. */
+static V3 mul_dir(const double (*m)[4], V3 d)
 {
-    const double (*m)[4] = t->m;
-    return v3(m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3],
-              m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3],
-              m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3]);
-}
-
-V3 xf_dir(const Xform *t, V3 d)
-{
-    const double (*m)[4] = t->m;
     return v3(m[0][0] * d.x + m[0][1] * d.y + m[0][2] * d.z,
               m[1][0] * d.x + m[1][1] * d.y + m[1][2] * d.z,
               m[2][0] * d.x + m[2][1] * d.y + m[2][2] * d.z);
 }
 
-V3 xf_inv_point(const Xform *t, V3 p)
+/* m applied to the point p (the translation added last, as ((a + b) + c) + t). */
+static V3 mul_point(const double (*m)[4], V3 p)
 {
-    const double (*m)[4] = t->inv;
-    return v3(m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3],
-              m[1][0] * p.x + m[1][1] * p.y + m[1][2] * p.z + m[1][3],
-              m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3]);
+    V3 r = mul_dir(m, p);
+    return v3(r.x + m[0][3], r.y + m[1][3], r.z + m[2][3]);
 }
 
-V3 xf_inv_dir(const Xform *t, V3 d)
-{
-    const double (*m)[4] = t->inv;
-    return v3(m[0][0] * d.x + m[0][1] * d.y + m[0][2] * d.z,
-              m[1][0] * d.x + m[1][1] * d.y + m[1][2] * d.z,
-              m[2][0] * d.x + m[2][1] * d.y + m[2][2] * d.z);
-}
+V3 xf_point(const Xform *t, V3 p) { return mul_point(t->m, p); }
+V3 xf_dir(const Xform *t, V3 d) { return mul_dir(t->m, d); }
+V3 xf_inv_point(const Xform *t, V3 p) { return mul_point(t->inv, p); }
+V3 xf_inv_dir(const Xform *t, V3 d) { return mul_dir(t->inv, d); }
 
 /* n_world = inv^T n_object. */
 V3 xf_normal(const Xform *t, V3 n)

@@ -76,6 +76,10 @@ check nonfinite_triangle error "error: triangle vertex has a non-finite coordina
 check polygon_short error "error: Polygon needs at least three points." 'polygon { 2, <0,0>, <1,0> }'
 check polygon_open ok "warning: Polygon not closed. Closing it." 'polygon { 3, <0,0>, <1,0>, <0,1> pigment { rgb 1 } }'
 check polygon_count error "error: polygon: 4 points announced but only 3 given" 'polygon { 4, <0,0>, <1,0>, <0,1> }'
+check polygon_collinear ok "warning: polygon points are collinear: the polygon is ignored (as POV-Ray does)" \
+ 'polygon { 4, <0,0>, <1,0>, <2,0>, <0,0> pigment { rgb 1 } }'
+check polygon_noncoplanar ok "warning: polygon points are not coplanar: the polygon is ignored (as POV-Ray does)" \
+ 'polygon { 5, <0,0,0>, <1,0,0>, <1,1,1>, <0,1,0>, <0,0,0> pigment { rgb 1 } }'
 check no_vertices error "error: mesh2 needs vertex_vectors" 'mesh2 { face_indices { 1, <0,1,2> } }'
 
 echo "mesh_errors: $((n - fails)) of $n passed"

@@ -244,6 +244,35 @@ static void test_smooth_normal(void **st)
     free(m.nodes);
 }
 
+/* Point location gives the face a surface point lies on and its barycentric weights (the
+ * per-vertex texture blend). */
+static void test_locate_weights(void **st)
+{
+    (void)st;
+    Torus t;
+    torus_make(&t, 32, 16, 1.0, 0.3);
+    rng_state = 4242;
+    for (int i = 0; i < 2000; i++) {
+        uint32_t f = (uint32_t)(rnd() * t.m.nf) % t.m.nf;
+        double a = rnd(), b = rnd() * (1 - a), c = 1 - a - b;
+        const uint32_t *fv3 = t.m.f[f];
+        V3 p = v3_add(v3_add(v3_scale(vtx(&t, fv3[0]), a), v3_scale(vtx(&t, fv3[1]), b)),
+                      v3_scale(vtx(&t, fv3[2]), c));
+        double w[3];
+        int g = rt_mesh_locate(&t.m, p, w);
+        assert_true(g >= 0);
+        if ((uint32_t)g == f)
+            assert_true(fabs(w[0] - a) < 1e-6 && fabs(w[1] - b) < 1e-6 && fabs(w[2] - c) < 1e-6);
+        else {      /* on a shared edge or vertex: the neighbour's weights give the same point */
+            const uint32_t *gv = t.m.f[g];
+            V3 q = v3_add(v3_add(v3_scale(vtx(&t, gv[0]), w[0]), v3_scale(vtx(&t, gv[1]), w[1])),
+                          v3_scale(vtx(&t, gv[2]), w[2]));
+            assert_true(v3_len(v3_sub(p, q)) < 1e-5);
+        }
+    }
+    torus_free(&t);
+}
+
 /* Even-odd over two sub-polygons: a square with a square hole. */
 static void test_polygon_even_odd(void **st)
 {
@@ -271,6 +300,7 @@ int main(void)
         cmocka_unit_test(test_degenerate),
         cmocka_unit_test(test_smooth_normal),
         cmocka_unit_test(test_polygon_even_odd),
+        cmocka_unit_test(test_locate_weights),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -51,4 +51,20 @@ if command -v povray >/dev/null 2>&1 && command -v idiff >/dev/null 2>&1; then
     else bad "signature differs from POV-Ray's flat render"; cat idiff.txt; fi
 fi
 
+# prt compare --signature: prt's geometry written back flat for POV-Ray
+if command -v povray >/dev/null 2>&1; then
+    "$PRT" compare --signature sig_flat.pov +W160 +H120 >out.txt 2>err.txt
+    rc=$?
+    expect_status 0 "compare --signature"
+    expect_out 'signature: 0 of 19200 pixels differ (0.000 %), 0 away from object edges (0.000 %)
+result PASS' "compare --signature"
+    # a povray that moves the first sphere: the comparison fails and names the objects
+    cp "$DATA/shift_povray.sh" . && chmod +x shift_povray.sh
+    "$PRT" compare --signature sig_flat.pov +W160 +H120 --povray ./shift_povray.sh >out.txt 2>err.txt
+    rc=$?
+    expect_status 1 "compare --signature against a shifted sphere"
+    if grep -q '^  object 2 sphere sig_flat.pov:8:1: prt 787 pixels, povray' out.txt &&
+       grep -q '^result FAIL' out.txt; then ok; else bad "shifted sphere not reported"; cat out.txt; fi
+fi
+
 finish
