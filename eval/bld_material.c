@@ -74,7 +74,7 @@ static int is_pattern_mod_kw(int kw)
     case K_octaves: case K_omega: case K_lambda: case K_frequency: case K_phase:
     case K_ramp_wave: case K_triangle_wave: case K_sine_wave: case K_scallop_wave:
     case K_cubic_wave: case K_poly_wave: case K_warp: case K_noise_generator:
-    case K_tiles: case K_uv_mapping:
+    case K_tiles: case K_uv_mapping: case K_bump_map:
         return 1;
     default:
         return 0;
