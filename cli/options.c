@@ -98,19 +98,23 @@ static int add_dir_option(CliOptions *o, const char *dir, const char *name, cons
     return 0;
 }
 
+static const char *skip_blanks(const char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    return s;
+}
+
 /* Whole-string numbers; leading/trailing blanks allowed (INI values), nothing else. */
 static int parse_double(const char *s, double *out)
 {
     char *end;
-    while (*s == ' ' || *s == '\t')
-        s++;
+    s = skip_blanks(s);
     if (!*s)
         return -1;
     errno = 0;
     double v = strtod(s, &end);
-    while (*end == ' ' || *end == '\t')
-        end++;
-    if (*end || errno == ERANGE || !isfinite(v))
+    if (*skip_blanks(end) || errno == ERANGE || !isfinite(v))
         return -1;
     *out = v;
     return 0;
@@ -119,15 +123,12 @@ static int parse_double(const char *s, double *out)
 static int parse_int(const char *s, int *out)
 {
     char *end;
-    while (*s == ' ' || *s == '\t')
-        s++;
+    s = skip_blanks(s);
     if (!*s)
         return -1;
     errno = 0;
     long v = strtol(s, &end, 10);
-    while (*end == ' ' || *end == '\t')
-        end++;
-    if (*end || errno == ERANGE || v < -1000000000L || v > 1000000000L)
+    if (*skip_blanks(end) || errno == ERANGE || v < -1000000000L || v > 1000000000L)
         return -1;
     *out = (int)v;
     return 0;
@@ -136,8 +137,7 @@ static int parse_int(const char *s, int *out)
 /* POV-Ray booleans: true/yes/on/1 are on, anything else is off. */
 static int parse_bool(const char *s)
 {
-    while (*s == ' ' || *s == '\t')
-        s++;
+    s = skip_blanks(s);
     size_t n = strlen(s);
     while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
         n--;
@@ -620,10 +620,7 @@ static int apply_setting_text(CliOptions *o, const char *text, const char *where
         return usage(where, "unknown option '%s'", text);
     memcpy(key, text, kn);
     key[kn] = '\0';
-    const char *v = eq + 1;
-    while (*v == ' ' || *v == '\t')
-        v++;
-    return cli_apply_setting(o, key, v, text, where);
+    return cli_apply_setting(o, key, skip_blanks(eq + 1), text, where);
 }
 
 /* ---- the command line ------------------------------------------------------------------------- */
