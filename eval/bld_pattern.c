@@ -452,7 +452,9 @@ static void map_block(Ev *ev, const Ast *block, MapAcc *m, int depth)
             ev_error(ev, it->span, "expected a [ ] entry in %s", m->name);
         EvCursor e;
         ev_cursor_init(ev, &e, it);
-        double v = (m->weights && !next_is_expr(ev, &e)) ? 1.0 : ev_next_float(ev, &e);
+        const Ast *first = ev_peek(ev, &e);
+        int no_weight = m->weights && (!first || !ev_is_expr(first) || first->kind == A_FUNCTION);
+        double v = no_weight ? 1.0 : ev_next_float(ev, &e);
         Value x;
         map_add(ev, m, it->span, v);
         switch (m->what) {

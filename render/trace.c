@@ -74,6 +74,26 @@ static void sky(const RtCtx *c, const RtTRay *ray, RtSample *out)
         } else {
             out->c = rgb_of(bg);
             out->t = bg.t;
+            if (c->scene->nsky > 0) {
+                /* sky_sphere, pre-3.7 rules: the pigments (last first) attenuate each other
+                 * through the product of their colours, then filter the background */
+                const RgScene *s = c->scene;
+                V3 d = s->sky_xf ? xf_inv_point(s->sky_xf, ray->r.d) : ray->r.d;
+                RtRGB col = rgb1(0), fc = rgb1(1.0);
+                double ff = 1.0, ft = 1.0, tr = 1.0;
+                for (int i = s->nsky - 1; i >= 0; i--) {
+                    RgColor pc;
+                    rt_pigment(s->sky[i], d, NULL, &pc);
+                    col = rgb_add(col, rgb_scale(rgb_of(pc), tr * (1.0 - pc.f - pc.t)));
+                    fc = rgb_mul(fc, rgb_of(pc));
+                    ff *= pc.f;
+                    ft *= pc.t;
+                    tr = fabs(ff) + fabs(ft);
+                }
+                col = rgb_mul(col, rgb_of(s->sky_emission));
+                out->c = rgb_add(col, rgb_mul(rgb_of(bg), rgb_add(rgb_scale(fc, ff), rgb1(ft))));
+                out->t = bg.t * ft;
+            }
         }
         return;
     }
