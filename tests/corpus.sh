@@ -23,6 +23,8 @@
 #
 # Options: --prt PATH  --census FILE  --examples DIR  --out DIR  --size WxH  --threads N
 #          --min-psnr DB  --max-off F  --only SUBSTRING  --list (print the selection and stop)
+#          --tier T1|T2  (every scene of that tier, whatever features it uses: the whole
+#                         compatibility corpus, not only the foundation's share of it)
 
 set -u
 
@@ -35,6 +37,7 @@ threads=1
 min_psnr=35
 max_off=0.01
 only=
+tier_all=
 list_only=0
 
 while [ $# -gt 0 ]; do
@@ -49,6 +52,7 @@ while [ $# -gt 0 ]; do
         --max-off) max_off=$2; shift 2 ;;
         --only) only=$2; shift 2 ;;
         --list) list_only=1; shift ;;
+        --tier) tier_all=$2; shift 2 ;;
         -h|--help) sed -n '2,/^$/s/^# \{0,1\}//p' "$0"; exit 0 ;;
         *) echo "corpus.sh: unknown option '$1'" >&2; exit 2 ;;
     esac
@@ -68,9 +72,10 @@ fi
 # select: prints "path|ini|includes|census povray seconds" (no tabs: read would merge empty fields) per chosen scene
 select_scenes() {
     if [ -n "$census" ] && [ -f "$census" ]; then
-        awk -F'\t' -v allowed="$ALLOWED" '
+        awk -F'\t' -v allowed="$ALLOWED" -v tier_all="$tier_all" '
             BEGIN { n = split(allowed, a, " "); for (i = 1; i <= n; i++) ok[a[i]] = 1 }
             NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+            tier_all != "" { if ($col["tier"] == tier_all) print $col["path"] "|" $col["ini"] "|" $col["includes"] "|" $col["povray_wall_s"]; next }
             $col["tier"] != "T1" { next }
             {
                 g = $col["groups"]; ini = $col["ini"]; bad = 0
@@ -92,7 +97,7 @@ select_scenes() {
             case $inc in */*) files="$files $examples/$inc" ;; esac
         done
         # shellcheck disable=SC2086
-        if [ -f "$examples/$path" ] && grep -q 'sky_sphere' $files 2>/dev/null; then continue; fi
+        if [ -z "$tier_all" ] && [ -f "$examples/$path" ] && grep -q 'sky_sphere' $files 2>/dev/null; then continue; fi
         if [ -n "$only" ]; then case $path in *"$only"*) ;; *) continue ;; esac; fi
         printf '%s|%s|%s|%s\n' "$path" "$ini" "$incs" "$secs"
     done
