@@ -296,6 +296,16 @@ static void color_tail(Ev *ev, EvCursor *c, Value *v)
     }
 }
 
+/* A colour written with component keywords only (`blue 0.4 filter 0.2`), whose first keyword
+ * item `kw` has already been taken from the cursor: black with those components set. */
+static void color_from_components(Ev *ev, EvCursor *c, const Ast *kw, Value *v)
+{
+    v->kind = V_COLOR; v->n = 5;
+    memset(v->u.v, 0, sizeof v->u.v);
+    v->u.v[tail_index(kw->op)] = ev_next_float(ev, c);
+    color_tail(ev, c, v);
+}
+
 /* After A_KW color/colour: an optional colour expression, then component keywords. */
 static void color_kw(Ev *ev, EvCursor *c, Value *v)
 {
@@ -317,12 +327,8 @@ RgColor ev_next_color(Ev *ev, EvCursor *c)
     const Ast *it = ev_next(ev, c);
     if (!it) ev_error(ev, end_span(c), "expected a color before the end of the block");
     if (it->kind == A_KW && (it->op == K_color || it->op == K_colour)) color_kw(ev, c, &v);
-    else if (it->kind == A_KW && tail_index(it->op) >= 0) {
-        v.kind = V_COLOR; v.n = 5;
-        memset(v.u.v, 0, sizeof v.u.v);
-        c->lv[c->depth - 1].i--;   /* let the tail read it */
-        color_tail(ev, c, &v);
-    } else if (ev_is_expr(it)) {
+    else if (it->kind == A_KW && tail_index(it->op) >= 0) color_from_components(ev, c, it, &v);
+    else if (ev_is_expr(it)) {
         ev_eval(ev, it, &v);
         if (v.kind != V_FLOAT && v.kind != V_VECTOR && v.kind != V_COLOR)
             ev_error(ev, it->span, "expected a color, not %s", ev_value_desc(&v));
@@ -341,6 +347,7 @@ void ev_next_value(Ev *ev, EvCursor *c, Value *out)
     if (!it) ev_error(ev, end_span(c), "expected a value before the end of the block");
     if (it->kind == A_BLOCK) { bld_block_value(ev, it, out); return; }
     if (it->kind == A_KW && (it->op == K_color || it->op == K_colour)) { color_kw(ev, c, out); return; }
+    if (it->kind == A_KW && tail_index(it->op) >= 0) { color_from_components(ev, c, it, out); return; }
     if (it->kind == A_KW)
         ev_error(ev, it->span, "expected a value, not '%s'", kw_name((KwId)it->op));
     if (!ev_is_expr(it)) ev_error(ev, it->span, "expected a value");
