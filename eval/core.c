@@ -117,13 +117,16 @@ static void toplevel_item(Ev *ev, const Ast *it)
     ev_error(ev, it->span, "expected an object, light, camera or directive");
 }
 
-int ev_run_ast(Ev *ev, const Ast *list)
+/* Runs top-level items. With out == NULL a bare expression is an error (a scene file); with
+ * out set it is evaluated and its value printed there (REPL fragments). On an error every
+ * frame, trail and depth opened since the call is unwound. */
+int ev_run_items(Ev *ev, const Ast *list, FILE *out, int *nvalues, int *nother)
 {
     EvCore *core = ev->core;
     jmp_buf jb, *saved = ev->on_error;
     int nframes = core->nframes, trail = diag_trail_depth(ev->diag);
     int mdepth = core->macro_depth, fdepth = core->fn_depth, vdepth = core->vdepth;
-    volatile int rc = 0;
+    volatile int rc = 0, nv = 0, no = 0;
     int saved_base = core->trail_base;
     core->trail_base = trail;
     ev->on_error = &jb;
@@ -131,7 +134,18 @@ int ev_run_ast(Ev *ev, const Ast *list)
         EvCursor c;
         ev_cursor_init(ev, &c, list);
         const Ast *it;
-        while ((it = ev_next(ev, &c)) != NULL) toplevel_item(ev, it);
+        while ((it = ev_next(ev, &c)) != NULL) {
+            if (out && ev_is_expr(it)) {
+                Value v;
+                ev_eval(ev, it, &v);
+                ev_value_print(out, &v);
+                fputc('\n', out);
+                nv++;
+            } else {
+                toplevel_item(ev, it);
+                no++;
+            }
+        }
     } else {
         rc = -1;
         evs_truncate(ev, nframes);
@@ -143,7 +157,14 @@ int ev_run_ast(Ev *ev, const Ast *list)
     }
     ev->on_error = saved;
     core->trail_base = saved_base;
+    if (nvalues) *nvalues = nv;
+    if (nother) *nother = no;
     return rc;
+}
+
+int ev_run_ast(Ev *ev, const Ast *list)
+{
+    return ev_run_items(ev, list, NULL, NULL, NULL);
 }
 
 Ast *ev_parsed_file(Ev *ev, uint32_t id, int *incomplete)

@@ -135,55 +135,9 @@ int ev_item_is_expr(const Ast *item)
     return ev_is_expr(item);
 }
 
-static void toplevel_item(Ev *ev, const Ast *it)
-{
-    if (it->kind == A_BLOCK) { bld_toplevel(ev, it); return; }
-    if (it->kind == A_KW)
-        ev_error(ev, it->span, "expected an object, light, camera or directive, not '%s'",
-                 kw_name((KwId)it->op));
-    ev_error(ev, it->span, "expected an object, light, camera or directive");
-}
-
 int ev_run_fragment(Ev *ev, const Ast *list, FILE *out, int *nvalues, int *nother)
 {
-    EvCore *core = ev->core;
-    jmp_buf jb, *saved = ev->on_error;
-    int nframes = core->nframes, trail = diag_trail_depth(ev->diag);
-    int mdepth = core->macro_depth, fdepth = core->fn_depth, vdepth = core->vdepth;
-    volatile int rc = 0, nv = 0, no = 0;
-    int saved_base = core->trail_base;
-    core->trail_base = trail;
-    ev->on_error = &jb;
-    if (setjmp(jb) == 0) {
-        EvCursor c;
-        ev_cursor_init(ev, &c, list);
-        const Ast *it;
-        while ((it = ev_next(ev, &c)) != NULL) {
-            if (ev_is_expr(it)) {
-                Value v;
-                ev_eval(ev, it, &v);
-                ev_value_print(out, &v);
-                fputc('\n', out);
-                nv++;
-            } else {
-                toplevel_item(ev, it);
-                no++;
-            }
-        }
-    } else {
-        rc = -1;
-        evs_truncate(ev, nframes);
-        diag_truncate_trail(ev->diag, trail);
-        core->macro_depth = mdepth;
-        core->fn_depth = fdepth;
-        core->vdepth = vdepth;
-        core->breaking = 0;
-    }
-    ev->on_error = saved;
-    core->trail_base = saved_base;
-    if (nvalues) *nvalues = nv;
-    if (nother) *nother = no;
-    return rc;
+    return ev_run_items(ev, list, out, nvalues, nother);
 }
 
 static void print_loc(Ev *ev, FILE *out, Span sp)

@@ -110,6 +110,8 @@ EvString *ev_str_new(Ev *ev, const char *s, size_t n);
 const char *ev_value_desc(const Value *v);       /* "a float", "a vector", ... */
 void ev_value_copy(Ev *ev, Value *dst, const Value *src);  /* arrays copied deep */
 void ev_value_print(FILE *out, const Value *v);
+/* core.c: runs top-level items; out != NULL prints bare expressions' values (REPL). */
+int ev_run_items(Ev *ev, const Ast *list, FILE *out, int *nvalues, int *nother);
 int ev_value_ncomp(const Value *v);              /* float 1, vector n, colour 5, else 0 */
 void ev_set_float(Value *v, double f);
 RgColor ev_value_to_color(Ev *ev, Span at, const Value *v);
