@@ -257,19 +257,26 @@ static void count_query(const RtAccel *a, const Query *q, uint64_t visits)
     atomic_fetch_add_explicit(&slot->prim_tests, q->tests, memory_order_relaxed);
 }
 
+/* A query for ray within (tmin, ...); any = stop at the first hit found (shadow rays). */
+static void query_init(Query *q, const RtAccel *a, const RtRay *ray, double tmin, unsigned flags,
+                       bool any)
+{
+    q->a = a;
+    q->o = ray->o;
+    q->d = ray->d;
+    q->tmin = tmin;
+    q->skip = rt_skip_mask(flags);
+    q->found = false;
+    q->best_pxf = NULL;
+    q->tests = 0;
+    q->any = any;
+    q->best_direct = NULL;
+}
+
 bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags)
 {
     Query q;
-    q.a = a;
-    q.o = ray->o;
-    q.d = ray->d;
-    q.tmin = tmin;
-    q.skip = rt_skip_mask(flags);
-    q.found = false;
-    q.best_pxf = NULL;
-    q.tests = 0;
-    q.any = true;
-    q.best_direct = NULL;
+    query_init(&q, a, ray, tmin, flags, true);
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;
     uint64_t visits = 0;
@@ -285,16 +292,7 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
                   RtHit *hit)
 {
     Query q;
-    q.a = a;
-    q.o = ray->o;
-    q.d = ray->d;
-    q.tmin = tmin;
-    q.skip = rt_skip_mask(flags);
-    q.found = false;
-    q.best_pxf = NULL;
-    q.tests = 0;
-    q.any = false;
-    q.best_direct = NULL;
+    query_init(&q, a, ray, tmin, flags, false);
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
     for (int i = 0; i < a->nunbounded; i++)
