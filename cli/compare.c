@@ -17,7 +17,6 @@
 #include "render/img.h"
 
 #define CMP_THRESH 0.04
-#define CMP_STD_INCLUDE "/usr/share/povray-3.7/include"
 
 /* Set when compare is interrupted: both children get the signal too, then files are cleaned. */
 static volatile sig_atomic_t cmp_interrupted;
@@ -243,7 +242,7 @@ static int run_compare(const CliOptions *o, const char *self)
                 s = fmt("+L%s", d), cli_strlist_add(&pov, s), free(s);
             free(copy);
         }
-        cli_strlist_add(&pov, "+L" CMP_STD_INCLUDE);
+        cli_strlist_add(&pov, "+L" CLI_STD_INCLUDE);
     }
     cli_strlist_add(&pov, "-D");
     cli_strlist_add(&pov, "-V");

@@ -87,6 +87,13 @@ char *cli_scene_path(const char *input);
 void cli_strlist_add(CliStrList *l, const char *s);
 void cli_strlist_free(CliStrList *l);
 
+/* POV-Ray's standard include directory, searched after +L/-I and $POVINC. */
+#define CLI_STD_INCLUDE "/usr/share/povray-3.7/include"
+/* Sets src's include path: dirs in order, then $POVINC (':'-separated), then CLI_STD_INCLUDE
+ * (run.c). */
+struct SrcSet;
+void cli_setup_includes(struct SrcSet *src, const CliStrList *dirs);
+
 /* run.c: the render pipeline and the --dump modes; return the exit status (0, 1 or 2). */
 int cli_run_render(const CliOptions *o);
 int cli_run_dump(const CliOptions *o);

@@ -26,7 +26,6 @@
 #include "render/img.h"
 #include "render/render.h"
 
-#define REPL_STD_INCLUDE "/usr/share/povray-3.7/include"
 #define REPL_PROMPT "prt> "
 #define REPL_PROMPT2 "...> "
 
@@ -98,20 +97,6 @@ typedef struct Repl {
 
 /* ---- setup ---------------------------------------------------------------------------- */
 
-static void setup_includes(Repl *r, SrcSet *src)
-{
-    for (int i = 0; i < r->incdirs.n; i++) src_add_include_dir(src, r->incdirs.v[i]);
-    const char *env = getenv("POVINC");
-    if (env && *env) {
-        char *copy = strdup(env), *save = NULL;
-        if (copy)
-            for (char *d = strtok_r(copy, ":", &save); d; d = strtok_r(NULL, ":", &save))
-                src_add_include_dir(src, d);
-        free(copy);
-    }
-    src_add_include_dir(src, REPL_STD_INCLUDE);
-}
-
 static void drop_frags(Repl *r)
 {
     for (int i = 0; i < r->nfrags; i++) {
@@ -127,7 +112,7 @@ static int new_session(Repl *r, const char *scene)
 {
     SrcSet *src = src_new();
     Diag *diag = diag_new(src, stderr);
-    setup_includes(r, src);
+    cli_setup_includes(src, &r->incdirs);
     EvOptions eo;
     memset(&eo, 0, sizeof eo);
     eo.image_width = r->width;

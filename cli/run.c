@@ -18,7 +18,6 @@
 #include "render/img.h"
 #include "render/render.h"
 
-#define PRT_STD_INCLUDE "/usr/share/povray-3.7/include"
 
 /* The one piece of process state: set by SIGINT/SIGTERM, read by the tracer through
  * RtOptions.cancel. A signal handler can reach nothing else. */
@@ -49,10 +48,10 @@ static double now(void)
 }
 
 /* Include path: the +L/-I directories, then $POVINC (':'-separated), then the standard one. */
-static void setup_includes(SrcSet *src, const CliOptions *o)
+void cli_setup_includes(SrcSet *src, const CliStrList *dirs)
 {
-    for (int i = 0; i < o->include_dirs.n; i++)
-        src_add_include_dir(src, o->include_dirs.v[i]);
+    for (int i = 0; i < dirs->n; i++)
+        src_add_include_dir(src, dirs->v[i]);
     const char *env = getenv("POVINC");
     if (env && *env) {
         char *copy = strdup(env), *save = NULL;
@@ -61,7 +60,7 @@ static void setup_includes(SrcSet *src, const CliOptions *o)
                 src_add_include_dir(src, d);
         free(copy);
     }
-    src_add_include_dir(src, PRT_STD_INCLUDE);
+    src_add_include_dir(src, CLI_STD_INCLUDE);
 }
 
 /* Checks that the scene file can be read; prints the error and returns NULL when not. */
@@ -166,7 +165,7 @@ static int run_render(const CliOptions *o, double t_start)
     SrcSet *src = src_new();
     Diag *diag = diag_new(src, stderr);
     diag_set_quiet_warnings(diag, o->quiet);
-    setup_includes(src, o);
+    cli_setup_includes(src, &o->include_dirs);
     EvOptions eo;
     ev_options(o, &eo);
     Ev *ev = ev_new(src, diag, &eo);
@@ -278,7 +277,7 @@ int cli_run_dump(const CliOptions *o)
     SrcSet *src = src_new();
     Diag *diag = diag_new(src, stderr);
     diag_set_quiet_warnings(diag, o->quiet);
-    setup_includes(src, o);
+    cli_setup_includes(src, &o->include_dirs);
     int rc = 1;
     if (o->mode == CLI_DUMP_GRAPH) {
         EvOptions eo;

@@ -23,7 +23,6 @@
 #include "render/tolerance.h"
 #include "render/trace.h"
 
-#define SIG_STD_INCLUDE "/usr/share/povray-3.7/include"
 
 static int is_sig_opt(const char *a)
 {
@@ -118,20 +117,6 @@ static const char *const kind_names[RG__KIND_COUNT] = {
     "mesh", "triangle", "smooth_triangle", "polygon"
 };
 
-static void setup_includes(SrcSet *src, const CliOptions *o)
-{
-    for (int i = 0; i < o->include_dirs.n; i++) src_add_include_dir(src, o->include_dirs.v[i]);
-    const char *env = getenv("POVINC");
-    if (env && *env) {
-        char *copy = strdup(env), *save = NULL;
-        if (copy)
-            for (char *d = strtok_r(copy, ":", &save); d; d = strtok_r(NULL, ":", &save))
-                src_add_include_dir(src, d);
-        free(copy);
-    }
-    src_add_include_dir(src, SIG_STD_INCLUDE);
-}
-
 /* A scene evaluated and its signature computed: ids[y*w+x] is the 1-based top-level object
  * seen (nobjects+1 for a primitive outside the list), 0 for nothing. */
 typedef struct SigRun {
@@ -165,7 +150,7 @@ static int sig_run(SigRun *r, const CliOptions *o)
     r->src = src_new();
     r->diag = diag_new(r->src, stderr);
     diag_set_quiet_warnings(r->diag, o->quiet);
-    setup_includes(r->src, o);
+    cli_setup_includes(r->src, &o->include_dirs);
     EvOptions eo;
     memset(&eo, 0, sizeof eo);
     eo.clock = o->clock;
