@@ -152,4 +152,20 @@ _Noreturn void bld_unexpected(Ev *ev, const Ast *it, const char *where);
 double bld_opt_float(Ev *ev, EvCursor *c, double dflt);
 void bld_warn_once(Ev *ev, unsigned bit, Span at, const char *msg);
 
+/* ---- bld_image.c (textures issue, images): the block's items are read here ---- */
+#include "render/pattern.h"
+/* pigment { image_map { ... } }: turns p into an RG_PIG_IMAGE pigment (p->pattern). */
+void bld_image_map_pigment(Ev *ev, const Ast *block, RgPigment *p);
+/* image_pattern { ... }: pat->kind = RT_PAT_IMAGE, pat->image. */
+void bld_image_pattern(Ev *ev, const Ast *block, RtPattern *pat);
+/* normal { bump_map { ... } }: np->pat.kind = RT_PAT_IMAGE, np->pat.image, bump_size in np. */
+void bld_bump_map(Ev *ev, const Ast *block, RtNormalPattern *np);
+/* texture { material_map { ... } }: t becomes an image-indexed texture list (t->tmap). */
+void bld_material_map(Ev *ev, const Ast *block, RgTexture *t);
+
+/* ---- fn_pattern.c (textures issue, functions): `function { ... }` as a pattern ---- */
+/* it is the A_FUNCTION item (already consumed from c): sets pat->kind = RT_PAT_CALLBACK with
+ * a compiled, thread-safe cb/cb_ctx (cb_raw 0: POV's wrap of values outside [0,1]). */
+void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat);
+
 #endif

@@ -19,6 +19,8 @@ typedef struct RtHit {
                              * the ray: the tracer decides entering versus leaving */
     const RgObject *obj;    /* the primitive hit: its tex/interior/flags are the ones to shade
                              * with (the builder has pushed CSG textures down to the leaves) */
+    int sub;                /* added 2026-12-14: the part of obj that was hit as its shape
+                             * reports it (mesh: triangle index; box: face), -1 when unknown */
 } RtHit;
 
 enum {

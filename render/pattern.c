@@ -1,5 +1,6 @@
 /* pattern.c — POV-Ray 3.7 pattern functions, wave forms, warps and pattern pigments (rt_). */
 #include "render/pattern.h"
+#include "render/image_map.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -896,6 +897,9 @@ static double pt_raw(const RtPattern *p, V3 pt, const RtPatCtx *ctx)
     case RT_PAT_OBJECT: return (p->cb && p->cb(p->cb_ctx, pt) != 0.0) ? 1.0 : 0.0;
     case RT_PAT_SLOPE: return pt_slope(p, pt, ctx);
     case RT_PAT_AOI: return pt_aoi(ctx);
+    case RT_PAT_IMAGE: return p->image ? rt_image_map_value(p->image, pt, ctx) : 0.0;
+    case RT_PAT_TILING:     /* render/pat_tiling.c (to come) */
+    case RT_PAT_DENSITY:    /* render/pat_density.c (to come) */
     case RT_PAT_PLAIN:
     case RT_PAT_AVERAGE:
     case RT_PAT_FACETS:

@@ -39,6 +39,9 @@ typedef enum RtPatKind {
     RT_PAT_AOI,             /* aoi: angle between surface normal and ray (RtPatCtx) */
     RT_PAT_OBJECT,          /* object { }: discrete 0 outside / 1 inside, from p->cb (insideness) */
     RT_PAT_FACETS,          /* facets: normals only (value 0 as a pigment) */
+    RT_PAT_IMAGE,           /* image_pattern / bump_map: value from p->image (render/image_map.h) */
+    RT_PAT_TILING,          /* tiling N: p->tiling_type (render/pat_tiling.c) */
+    RT_PAT_DENSITY,         /* density_file df3: p->extra (render/pat_density.c) */
     RT_PAT__COUNT
 } RtPatKind;
 
@@ -132,6 +135,11 @@ typedef struct RtPattern {
     double slope_lo, slope_width;   /* low slope, high - low (0: unused) */
     double alt_lo, alt_width;       /* low altitude, high - low (0: unused) */
     int slope_point_at;
+    /* added for the second textures session (lead, 2026-12-14) */
+    int uv_mapping;         /* uv_mapping: the pattern is evaluated at <u, v, 0> of the hit */
+    const void *image;      /* RT_PAT_IMAGE: an RtImageMap */
+    int tiling_type;        /* RT_PAT_TILING: 1..27 */
+    const void *extra;      /* RT_PAT_DENSITY and later kinds: their data */
 } RtPattern;
 
 /* What some patterns need besides the point: the (perturbed, unit, world-space) surface
@@ -142,6 +150,11 @@ typedef struct RtPatCtx {
     V3 ipoint;
     int has_ray;
     V3 ray_dir;
+    /* added 2026-12-14: the hit being shaded (an RtHit, render/accel.h), for uv_mapping and
+     * image maps; NULL when there is none (sky, media). footprint: world-space width of the
+     * pixel's ray beam at the hit (0 unless texture filtering is on: --texture-filter). */
+    const void *hit;
+    double footprint;
 } RtPatCtx;
 
 /* slope { [point_at] V [, lo, hi] [altitude A [, alo, ahi]] } as POV's parser prepares it.

@@ -25,6 +25,8 @@ bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out)
             pc.ipoint = p;
             pc.has_ray = 1;
             pc.ray_dir = ctx->ray_dir;
+            pc.hit = ctx->hit;
+            pc.footprint = ctx->footprint;
             *out = rt_pigment_color_ctx(pg, p, &pc);
         } else
             *out = rt_pigment_pattern_color(pg, p);

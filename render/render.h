@@ -20,6 +20,7 @@ typedef struct RtOptions {
     double file_gamma;          /* 0: the format's default (sRGB for PNG as POV-Ray 3.7 does) */
     int alpha;                  /* +UA: background pixels get alpha 0 */
     volatile int *cancel;       /* set non-zero from another thread/signal to stop; may be NULL */
+    int texture_filter;         /* added 2026-12-14: --texture-filter=mipmap (1), 0 off (default) */
 } RtOptions;
 
 void rt_options_default(RtOptions *o);

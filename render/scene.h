@@ -14,7 +14,8 @@ typedef struct RgColor { double r, g, b, f, t; } RgColor;
 
 typedef enum RgPigmentKind {
     RG_PIG_SOLID,       /* colour */
-    RG_PIG_PATTERN      /* a pattern with a colour map / pigment map: textures issue */
+    RG_PIG_PATTERN,     /* a pattern with a colour map / pigment map: textures issue */
+    RG_PIG_IMAGE        /* image_map: pattern points to an RtImageMap (render/image_map.h) */
 } RgPigmentKind;
 
 typedef struct RgPigment {

@@ -333,12 +333,12 @@ typedef struct LayerRefl { double weight; RtRGB reflec; double reflex; const RgF
 
 /* texture_map / texture list: the one or two textures at p and their weights (POV's
  * Determine_Textures for a pattern texture). Returns how many. */
-static int tmap_pick(const RgTexture *tex, V3 p, V3 n, V3 dir, const RgTexture **a,
+static int tmap_pick(const RgTexture *tex, const RtHit *hit, V3 p, V3 n, V3 dir, const RgTexture **a,
                      const RgTexture **b, double *wa, double *wb)
 {
     const RtTextureMap *m = tex->tmap;
     V3 q = m->xf ? xf_inv_point(m->xf, p) : p;
-    RtPatCtx pc = {1, n, p, 1, dir};
+    RtPatCtx pc = {1, n, p, 1, dir, hit, 0};
     double v = rt_pattern_eval_ctx(&m->pat, q, &pc);
     if (rt_pattern_discrete_count(m->pat.kind) > 0) {
         int i = (int)v;
@@ -363,7 +363,7 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
     if (tex && tex->tmap) {
         const RgTexture *ta, *tb;
         double wa = 1, wb = 0;
-        if (tmap_pick(tex, hit->p, rawn, ray->r.d, &ta, &tb, &wa, &wb) == 1) {
+        if (tmap_pick(tex, hit, hit->p, rawn, ray->r.d, &ta, &tb, &wa, &wb) == 1) {
             rt_shade(t, ray, hit, ta, rawn, weight, out);
             return;
         }
@@ -397,7 +397,7 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
          ly = ly->next_layer) {
         V3 n = rawn;
         if (ly->normal && ly->normal->pattern) {     /* POV's Perturb_Normal, per layer */
-            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d};
+            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d, hit, 0};
             n = rt_normal_perturb(ly->normal, hit->p, rawn, &nctx);
         }
         if (nlayers == 0)
@@ -405,7 +405,7 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
         const RgFinish *f = ly->finish;
         double new_w = weight * trans;
         RgColor pc;
-        RtPigCtx pctx = {n, ray->r.d};
+        RtPigCtx pctx = {n, ray->r.d, hit, 0};
         bool found = rt_pigment(ly->pigment, hit->p, &pctx, &pc);
         one_found = one_found || found;
         RtRGB pig = rgb_of(pc);
@@ -481,7 +481,7 @@ RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *
     if (tex && tex->tmap) {
         const RgTexture *ta, *tb;
         double wa = 1, wb = 0;
-        if (tmap_pick(tex, ipoint, rawn, dir, &ta, &tb, &wa, &wb) == 1)
+        if (tmap_pick(tex, NULL, ipoint, rawn, dir, &ta, &tb, &wa, &wb) == 1)
             return rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth);
         return rgb_add(rgb_scale(rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth), wa),
                        rgb_scale(rt_shadow_texture(tb, in, in_id, ray_ins, ipoint, rawn, dir, depth), wb));
@@ -489,7 +489,7 @@ RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *
     RtRGB acc = rgb1(1.0);
     for (const RgTexture *ly = tex; ly; ly = ly->next_layer) {
         RgColor pc;
-        RtPigCtx pctx = {rawn, dir};
+        RtPigCtx pctx = {rawn, dir, NULL, 0};
         if (rt_pigment(ly->pigment, ipoint, &pctx, &pc))
             acc = rgb_mul(acc, rgb_add(rgb_scale(rgb_of(pc), pc.f), rgb1(pc.t)));
         if (in && in->caustics != 0.0) {

@@ -148,7 +148,11 @@ bool rt_object_opaque(const RgObject *o);
 
 /* pigment.c */
 /* What slope/aoi-like patterns need besides the point (NULL when unknown). */
-typedef struct RtPigCtx { V3 normal; V3 ray_dir; } RtPigCtx;
+typedef struct RtPigCtx {
+    V3 normal; V3 ray_dir;
+    const void *hit;        /* added 2026-12-14: the RtHit (uv_mapping), or NULL */
+    double footprint;       /* pixel footprint at the hit (--texture-filter), or 0 */
+} RtPigCtx;
 /* Pigment colour at world point p. Returns false when no colour applies there. */
 bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out);
 bool rt_pigment_may_transmit(const RgPigment *pg);
