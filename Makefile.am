@@ -28,6 +28,10 @@ include render/geom.am
 include render/trace.am
 include render/pattern.am
 include render/mesh.am
+include eval/image.am
+include eval/function.am
+include render/filter.am
+include render/raytree.am
 include cli/cli.am
 include cli/repl.am
 include tests/tests.am
