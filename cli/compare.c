@@ -253,6 +253,8 @@ static int run_compare(const CliOptions *o, const char *self)
     cli_strlist_add(&mine, scene);
     for (int i = 0; i < common.n; i++)
         cli_strlist_add(&mine, common.v[i]);
+    if (o->texture_filter)
+        cli_strlist_add(&mine, "--texture-filter=mipmap");
     cli_strlist_add(&mine, "-q");
     cli_strlist_add(&mine, "-o");
     cli_strlist_add(&mine, prt_png);

@@ -44,6 +44,9 @@ int main(int argc, char **argv)
         case CLI_RENDER:
             rc = cli_run_render(&o);
             break;
+        case CLI_TRACE_PIXEL:
+            rc = cli_run_trace_pixel(&o);
+            break;
         }
     }
     cli_options_free(&o);

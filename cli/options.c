@@ -628,7 +628,8 @@ static int apply_setting_text(CliOptions *o, const char *text, const char *where
 typedef enum LongKind {
     LO_OUTPUT, LO_WIDTH, LO_HEIGHT, LO_THREADS, LO_QUIET, LO_HELP, LO_VERSION, LO_DUMP_TOKENS,
     LO_DUMP_AST, LO_DUMP_GRAPH, LO_STATS, LO_INCLUDE, LO_VERBOSE,
-    LO_DIFF, LO_MIN_PSNR, LO_MAX_OFF, LO_KEEP, LO_POVRAY
+    LO_DIFF, LO_MIN_PSNR, LO_MAX_OFF, LO_KEEP, LO_POVRAY, LO_TEXTURE_FILTER, LO_TRACE_PIXEL,
+    LO_JSON
 } LongKind;
 
 static const struct { const char *name; char shortopt; LongKind kind; int has_arg, compare; } longs[] = {
@@ -650,7 +651,27 @@ static const struct { const char *name; char shortopt; LongKind kind; int has_ar
     {"max-off", 0, LO_MAX_OFF, 1, 1},
     {"keep", 0, LO_KEEP, 1, 1},
     {"povray", 0, LO_POVRAY, 1, 1},
+    {"texture-filter", 0, LO_TEXTURE_FILTER, 1, 0},
+    {"trace-pixel", 0, LO_TRACE_PIXEL, 1, 0},
+    {"json", 0, LO_JSON, 0, 0},
 };
+
+/* --trace-pixel X,Y: two whole numbers from 0 (checked against the image size later). */
+static int parse_pixel(CliOptions *o, const char *opt, const char *val)
+{
+    char *end;
+    errno = 0;
+    long x = strtol(val, &end, 10);
+    if (end == val || (*end != ',' && *end != 'x') || x < 0 || x > 1000000 || errno)
+        return usage(NULL, "bad pixel '%s' for option '%s' (expected X,Y, e.g. 160,120)", val, opt);
+    const char *p = end + 1;
+    long y = strtol(p, &end, 10);
+    if (end == p || *end || y < 0 || y > 1000000 || errno)
+        return usage(NULL, "bad pixel '%s' for option '%s' (expected X,Y, e.g. 160,120)", val, opt);
+    o->trace_x = (int)x;
+    o->trace_y = (int)y;
+    return 0;
+}
 
 static int set_mode(CliOptions *o, CliMode m, const char *opt)
 {
@@ -684,6 +705,19 @@ static int apply_long(CliOptions *o, int k, const char *opt, const char *val)
     case LO_POVRAY: return set_text(&o->povray, val, "a program", opt, NULL);
     case LO_MIN_PSNR: return set_num(o, N_MIN_PSNR, val, IN_LONG, opt, NULL);
     case LO_MAX_OFF: return set_num(o, N_MAX_OFF, val, IN_LONG, opt, NULL);
+    case LO_TEXTURE_FILTER:
+        if (!strcmp(val, "mipmap"))
+            o->texture_filter = 1;
+        else if (!strcmp(val, "none"))
+            o->texture_filter = 0;
+        else
+            return usage(NULL, "bad value '%s' for option '%s' (mipmap or none)", val, opt);
+        return 0;
+    case LO_TRACE_PIXEL:
+        if (set_mode(o, CLI_TRACE_PIXEL, opt) != 0)
+            return 2;
+        return parse_pixel(o, opt, val);
+    case LO_JSON: o->json = 1; return 0;
     }
     return usage(NULL, "unknown option '%s'", opt);
 }
@@ -793,6 +827,8 @@ int cli_parse_args(CliOptions *o, int argc, char **argv)
         return rc;
     if (o->mode == CLI_HELP || o->mode == CLI_VERSION)
         return 0;
+    if (o->json && o->mode != CLI_TRACE_PIXEL)
+        return usage(NULL, "option '--json' is only for --trace-pixel");
     if (!o->input)
         return usage(NULL, "no scene file given (try 'prt --help')");
     return 0;

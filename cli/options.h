@@ -11,7 +11,8 @@ typedef enum CliMode {
     CLI_DUMP_AST,
     CLI_DUMP_GRAPH,
     CLI_HELP,
-    CLI_VERSION
+    CLI_VERSION,
+    CLI_TRACE_PIXEL     /* --trace-pixel X,Y: the ray tree of one pixel (run.c) */
 } CliMode;
 
 typedef struct CliStrList {
@@ -55,6 +56,9 @@ typedef struct CliOptions {
     char *povray;            /* --povray PATH ("povray") */
     double min_psnr;         /* --min-psnr, 35 */
     double max_off;          /* --max-off, 0.01 */
+    int texture_filter;      /* --texture-filter=mipmap (1) | none (0, the default) */
+    int trace_x, trace_y;    /* --trace-pixel X,Y (image pixel, from the top left) */
+    int json;                /* --json: --trace-pixel prints JSON */
 } CliOptions;
 
 void cli_options_init(CliOptions *o);
@@ -97,6 +101,13 @@ void cli_setup_includes(struct SrcSet *src, const CliStrList *dirs);
 /* run.c: the render pipeline and the --dump modes; return the exit status (0, 1 or 2). */
 int cli_run_render(const CliOptions *o);
 int cli_run_dump(const CliOptions *o);
+/* run.c: prt --trace-pixel X,Y [--json] scene.pov: evaluates the scene and prints the ray tree
+ * of that pixel's centre sample (render/raytree.h). */
+int cli_run_trace_pixel(const CliOptions *o);
+/* The RtOptions of a render with o's settings (size, anti-aliasing, threads, alpha, texture
+ * filter; cancel, progress and file gamma are the caller's). */
+struct RtOptions;
+void cli_render_options(const CliOptions *o, struct RtOptions *ro);
 /* compare.c: prt compare; self is the path of the prt program to run for prt's render. */
 int cli_run_compare(const CliOptions *o, const char *self);
 

@@ -25,6 +25,7 @@
 #include "parser/parse.h"
 #include "render/img.h"
 #include "render/render.h"
+#include "render/raytree.h"
 
 #define REPL_PROMPT "prt> "
 #define REPL_PROMPT2 "...> "
@@ -81,6 +82,7 @@ typedef struct Repl {
     Frag *frags;
     int nfrags, capfrags;
     int width, height, antialias, threads;
+    int texture_filter;     /* --texture-filter=mipmap */
     CliStrList incdirs;
     int tty_in, tty_out;
     int line;               /* input lines read so far */
@@ -399,6 +401,7 @@ static void cmd_help(void)
           "  .load FILE             start again from scene FILE\n"
           "  .save FILE             write the session as a .pov file rendering the same scene\n"
           "  .time                  evaluation, build and trace times of the last render\n"
+          "  .trace X Y [json]      the ray tree of pixel X,Y (from the top left) of a render\n"
           "  .compare [WxH]         render the session with POV-Ray and prt and compare\n"
           "  .quit                  leave (as does end of input)\n"
           "Ctrl-C interrupts a render or an evaluation (press it twice if one does not stop).\n", stdout);
@@ -474,6 +477,7 @@ static void cmd_render(Repl *r, char **args, int nargs)
     ro.height = h;
     ro.antialias = r->antialias;
     ro.threads = r->threads;
+    ro.texture_filter = r->texture_filter;
     ro.quiet = 1;
     ro.progress = r->tty_out && isatty(STDERR_FILENO);
     ro.cancel = &repl_cancel;
@@ -529,6 +533,51 @@ static void cmd_render(Repl *r, char **args, int nargs)
     }
     free(pix);
     free(out);
+}
+
+/* .trace X Y [json]: the ray tree of one pixel of the image .render would make. */
+static void cmd_trace(Repl *r, char **args, int nargs)
+{
+    int json = nargs == 3 && !strcmp(args[2], "json");
+    char *end;
+    long x = -1, y = -1;
+    if (nargs == 2 || json) {
+        x = strtol(args[0], &end, 10);
+        if (end == args[0] || *end) x = -1;
+        y = strtol(args[1], &end, 10);
+        if (end == args[1] || *end) y = -1;
+    }
+    if (x < 0 || y < 0) {
+        CMDERR("%s", ".trace: usage: .trace X Y [json]\n");
+        return;
+    }
+    if (x >= r->width || y >= r->height) {
+        CMDERR(".trace: pixel %ld,%ld is outside the %dx%d image\n", x, y, r->width, r->height);
+        return;
+    }
+    diag_reset_counts(r->diag);
+    const RgScene *rg = ev_scene(r->ev);
+    if (!rg || diag_errors(r->diag) > 0) {
+        CMDERR("%s", ".trace: the scene cannot be rendered\n");
+        return;
+    }
+    RtOptions ro;
+    rt_options_default(&ro);
+    ro.width = r->width;
+    ro.height = r->height;
+    ro.antialias = r->antialias;
+    ro.texture_filter = r->texture_filter;
+    RtRecorder *rec = rt_rec_new();
+    if (!rec || rt_trace_pixel(rg, &ro, (int)x, (int)y, rec) != 0) {
+        CMDERR("%s", ".trace: the scene could not be prepared for tracing\n");
+        rt_rec_free(rec);
+        return;
+    }
+    if (json)
+        rt_rec_print_json(stdout, rec, rg, r->src);
+    else
+        rt_rec_print_text(stdout, rec, rg, r->src);
+    rt_rec_free(rec);
 }
 
 static void cmd_time(Repl *r)
@@ -724,7 +773,8 @@ static int run_command(Repl *r, char *line)
     } else if (!strcmp(c, "time")) {
         if (nargs) CMDERR("%s", ".time: usage: .time\n");
         else cmd_time(r);
-    } else if (!strcmp(c, "compare")) cmd_compare(r, args, nargs);
+    } else if (!strcmp(c, "trace")) cmd_trace(r, args, nargs);
+    else if (!strcmp(c, "compare")) cmd_compare(r, args, nargs);
     else CMDERR("prt: unknown command '.%s' (.help lists the commands)\n", c);
     return 0;
 }
@@ -746,7 +796,8 @@ static int only_space(const char *s)
 
 static int usage(void)
 {
-    fputs("prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [scene.pov]\n", stderr);
+    fputs("prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [--texture-filter=mipmap|none] [scene.pov]\n",
+          stderr);
     return 2;
 }
 
@@ -760,7 +811,9 @@ int repl_main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         char *end;
-        if ((a[0] == '+' || a[0] == '-') && (a[1] == 'W' || a[1] == 'w') && a[2] != 'T' && a[2] != 't') {
+        if (!strcmp(a, "--texture-filter=mipmap") || !strcmp(a, "--texture-filter=none")) {
+            r.texture_filter = a[17] == 'm';
+        } else if ((a[0] == '+' || a[0] == '-') && (a[1] == 'W' || a[1] == 'w') && a[2] != 'T' && a[2] != 't') {
             long v = strtol(a + 2, &end, 10);
             if (end == a + 2 || *end || v < 1 || v > 16384) return usage();
             r.width = (int)v;

@@ -17,6 +17,7 @@
 #include "parser/parse.h"
 #include "render/img.h"
 #include "render/render.h"
+#include "render/raytree.h"
 
 
 /* The one piece of process state: set by SIGINT/SIGTERM, read by the tracer through
@@ -119,6 +120,23 @@ static void apply_region(const CliOptions *o, float *pix, int w, int h)
                 memset(pix + ((size_t)y * (size_t)w + (size_t)x) * 4, 0, 4 * sizeof(float));
 }
 
+void cli_render_options(const CliOptions *o, RtOptions *ro)
+{
+    rt_options_default(ro);
+    ro->width = o->width;
+    ro->height = o->height;
+    ro->antialias = o->antialias;
+    ro->aa_threshold = o->aa_threshold;
+    ro->aa_method = o->aa_method;
+    ro->aa_depth = o->aa_depth;
+    ro->jitter = o->jitter;
+    ro->jitter_amount = o->jitter_amount;
+    ro->threads = o->threads;
+    ro->quiet = o->quiet;
+    ro->alpha = o->alpha;
+    ro->texture_filter = o->texture_filter;
+}
+
 static void print_summary(const CliOptions *o, const char *scene, const char *out,
                           const RtStats *st, double parse_s, double build_s, double total_s)
 {
@@ -192,19 +210,8 @@ static int run_render(const CliOptions *o, double t_start)
     }
 
     RtOptions ro;
-    rt_options_default(&ro);
-    ro.width = o->width;
-    ro.height = o->height;
-    ro.antialias = o->antialias;
-    ro.aa_threshold = o->aa_threshold;
-    ro.aa_method = o->aa_method;
-    ro.aa_depth = o->aa_depth;
-    ro.jitter = o->jitter;
-    ro.jitter_amount = o->jitter_amount;
-    ro.threads = o->threads;
-    ro.quiet = o->quiet;
+    cli_render_options(o, &ro);
     ro.progress = !o->quiet && isatty(STDERR_FILENO);
-    ro.alpha = o->alpha;
     ro.cancel = &cli_cancel;
     {
         char t = out ? cli_ext_type(out) : 0;
@@ -315,6 +322,56 @@ int cli_run_dump(const CliOptions *o)
         fprintf(stderr, "prt: cannot write the dump: %s\n", strerror(errno));
         rc = 1;
     }
+    diag_free(diag);
+    src_free(src);
+    free(scene);
+    return rc;
+}
+
+int cli_run_trace_pixel(const CliOptions *o)
+{
+    char *scene = open_scene(o);
+    if (!scene)
+        return 1;
+    if (o->trace_x >= o->width || o->trace_y >= o->height) {
+        fprintf(stderr, "prt: --trace-pixel %d,%d is outside the %dx%d image\n", o->trace_x,
+                o->trace_y, o->width, o->height);
+        free(scene);
+        return 2;
+    }
+    SrcSet *src = src_new();
+    Diag *diag = diag_new(src, stderr);
+    diag_set_quiet_warnings(diag, o->quiet);
+    cli_setup_includes(src, &o->include_dirs);
+    EvOptions eo;
+    ev_options(o, &eo);
+    Ev *ev = ev_new(src, diag, &eo);
+    int rc = 1;
+    RtRecorder *rec = rt_rec_new();
+    if (rec && ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {
+        const RgScene *rg = ev_scene(ev);
+        if (rg && diag_errors(diag) == 0) {
+            RtOptions ro;
+            cli_render_options(o, &ro);
+            if (rt_trace_pixel(rg, &ro, o->trace_x, o->trace_y, rec) == 0) {
+                if (o->json)
+                    rt_rec_print_json(stdout, rec, rg, src);
+                else
+                    rt_rec_print_text(stdout, rec, rg, src);
+                rc = 0;
+            } else {
+                fputs("prt: --trace-pixel: the scene could not be prepared for tracing\n", stderr);
+            }
+        }
+    }
+    if (rc == 1 && diag_errors(diag) > 0 && !o->quiet)
+        fprintf(stderr, "prt: %d error(s), nothing traced\n", diag_errors(diag));
+    if (fflush(stdout) != 0 && rc == 0) {
+        fprintf(stderr, "prt: cannot write the ray tree: %s\n", strerror(errno));
+        rc = 1;
+    }
+    rt_rec_free(rec);
+    ev_free(ev);
     diag_free(diag);
     src_free(src);
     free(scene);

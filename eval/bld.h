@@ -66,6 +66,7 @@ struct BldState {
     BldCamera cam;          /* the scene camera (each camera block starts from the default) */
     int cam_given;
     unsigned warned;        /* BLD_WARN_* given once */
+    void *images;           /* eval/bld_image.c: images read so far (cache) */
 };
 
 /* ---- bld_object.c ---- */

@@ -142,6 +142,7 @@ static void texture(FILE *o, const char *what, const RgTexture *t, int depth)
         else {
             fputs("pigment ", o);
             if (t->pigment->kind == RG_PIG_SOLID) rgbft(o, t->pigment->color);
+            else if (t->pigment->kind == RG_PIG_IMAGE) fputs("image", o);
             else {      /* pattern: RtPatKind, map entries, sub-pigments, warps */
                 const RtPigmentPattern *pp = t->pigment->pattern;
                 fputs("pattern", o);

@@ -132,9 +132,7 @@ RgPigment *bld_pigment_body(Ev *ev, EvCursor *cp, const RgPigment *base)
     const Ast *it;
     Xform xf;
     while ((it = ev_peek(ev, &c))) {
-        if (it->kind == A_FUNCTION)
-            ev_error(ev, it->span, "pigment pattern 'function' is not supported yet");
-        if (bld_color_item(ev, it)) {
+        if (it->kind != A_FUNCTION && bld_color_item(ev, it)) {
             p->kind = RG_PIG_SOLID;
             p->pattern = NULL;
             p->color = bld_next_color(ev, &c);
@@ -149,8 +147,6 @@ RgPigment *bld_pigment_body(Ev *ev, EvCursor *cp, const RgPigment *base)
             bld_pigment_pattern_done(ev, p, owned);
             p = bld_pigment(ev, it, p);
             owned = 0;
-        } else if (it->kind == A_KW && it->op == K_uv_mapping) {
-            ev_error(ev, it->span, "uv_mapping is not supported yet");
         } else if (bld_pigment_pattern_item(ev, &c, it, p, &owned)) {
             continue;
         } else if ((it->kind == A_KW || it->kind == A_BLOCK)
@@ -347,8 +343,6 @@ RgNormal *bld_normal_body(Ev *ev, EvCursor *cp, const RgNormal *base)
     const Ast *it;
     Xform xf;
     while ((it = ev_next(ev, &c))) {
-        if (it->kind == A_FUNCTION)
-            ev_error(ev, it->span, "normal pattern 'function' is not supported yet");
         if (bld_xform_item(ev, &c, it, &xf)) {
             bld_xf_apply(ev, &n->xf, &xf);
             continue;
@@ -426,8 +420,6 @@ RgTexture *bld_texture_body(Ev *ev, EvCursor *cp)
             default: break;
             }
         }
-        if (it->kind == A_KW && it->op == K_uv_mapping)
-            ev_error(ev, it->span, "uv_mapping is not supported yet");
         if (bld_texture_pattern_item(ev, &c, it, t, &owned)) continue;
         if ((it->kind == A_KW || it->kind == A_BLOCK)
             && (bld_is_pattern_kw(it->op) || is_pattern_mod_kw(it->op)))

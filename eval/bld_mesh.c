@@ -7,11 +7,16 @@
 #include "eval/bld.h"
 #include "render/mesh.h"
 #include "render/pattern.h"
+#include "parser/numlist.h"
 
 /* ---- reading list blocks (vertex_vectors { n, <..>, ... } etc.) ----------------------------- */
 
-/* A reader walks a block's items: straight over the AST kids when they are all literal numbers
- * and literal vectors (the usual exported mesh: no evaluator work at all), else via a cursor. */
+/* A reader walks a block's items: straight over the AST kids when they are all literal numbers,
+ * literal vectors and packed runs of them (A_NUMLIST: the usual exported mesh, decoded from the
+ * source text here, no evaluator work at all), else via a cursor (packed runs the cursor meets
+ * are decoded the same way). rd_fill puts the next item in `it` without consuming it. */
+enum { RI_NONE, RI_NUM, RI_VEC, RI_AST };
+
 typedef struct Rd {
     Ev *ev;
     const Ast *blk;
@@ -19,6 +24,14 @@ typedef struct Rd {
     uint32_t i;
     EvCursor c;
     Span last;
+    int in_nl;                  /* decoding a packed run */
+    PrsNumCursor nc;
+    uint32_t nl_file;
+    int have;                   /* `it` holds the next item */
+    int kind;                   /* RI_*: what it is */
+    PrsNumItem it;              /* RI_NUM / RI_VEC values */
+    Span span;                  /* its span */
+    const Ast *a;               /* RI_AST: the cursor's next item (not consumed yet) */
 } Rd;
 
 static int literal_vec(const Ast *a)
@@ -36,19 +49,66 @@ static void rd_init(Ev *ev, Rd *r, const Ast *blk)
     r->i = 0;
     r->last = blk->span;
     r->fast = 1;
+    r->in_nl = 0;
+    r->have = 0;
     for (uint32_t k = 0; k < blk->nkids && r->fast; k++) {
         const Ast *a = blk->kids[k];
-        if (a->kind != A_NUM && !literal_vec(a)) r->fast = 0;
+        if (a->kind != A_NUM && a->kind != A_NUMLIST && !literal_vec(a)) r->fast = 0;
     }
     if (!r->fast) ev_cursor_init(ev, &r->c, blk);
 }
 
-/* The next item (not consumed), or NULL at the end of the block. */
-static const Ast *rd_peek(Rd *r)
+static void rd_nl_start(Rd *r, const Ast *a)
 {
-    if (r->fast) return r->i < r->blk->nkids ? r->blk->kids[r->i] : NULL;
-    return ev_peek(r->ev, &r->c);
+    r->in_nl = 1;
+    r->nc.t = a->str;
+    r->nc.pos = a->span.beg;
+    r->nc.end = a->span.end;
+    r->nl_file = a->span.file;
 }
+
+/* Makes the next item current; returns 0 at the end of the block. */
+static int rd_fill(Rd *r)
+{
+    if (r->have) return 1;
+    for (;;) {
+        if (r->in_nl) {
+            if (prs_numlist_next(&r->nc, &r->it)) {
+                r->kind = r->it.n ? RI_VEC : RI_NUM;
+                r->span = (Span){ r->nl_file, r->it.beg, r->it.end };
+                return r->have = 1;
+            }
+            r->in_nl = 0;
+        }
+        const Ast *a;
+        if (r->fast) {
+            if (r->i >= r->blk->nkids) return 0;
+            a = r->blk->kids[r->i++];
+        } else {
+            a = ev_peek(r->ev, &r->c);
+            if (!a) return 0;
+            if (a->kind == A_NUMLIST) { ev_next(r->ev, &r->c); rd_nl_start(r, a); continue; }
+            r->kind = RI_AST;
+            r->a = a;
+            r->span = a->span;
+            return r->have = 1;
+        }
+        if (a->kind == A_NUMLIST) { rd_nl_start(r, a); continue; }
+        r->span = a->span;
+        if (a->kind == A_NUM) {
+            r->kind = RI_NUM;
+            r->it.v[0] = a->num;
+        } else {                                 /* a literal vector */
+            r->kind = RI_VEC;
+            r->it.n = (int)(a->nkids < 5 ? a->nkids : 5);
+            for (int k = 0; k < r->it.n; k++) r->it.v[k] = a->kids[k]->num;
+        }
+        return r->have = 1;
+    }
+}
+
+/* Whether there is a next item. */
+static int rd_peek(Rd *r) { return rd_fill(r); }
 
 static const char *blk_name(const Rd *r) { return kw_name(r->blk->op); }
 
@@ -59,38 +119,39 @@ static _Noreturn void rd_short(Rd *r, const char *what, uint32_t want, uint32_t 
 
 static double rd_float(Rd *r)
 {
-    if (r->fast) {
-        const Ast *a = r->blk->kids[r->i++];
-        r->last = a->span;
-        if (a->kind != A_NUM) ev_error(r->ev, a->span, "%s: expected a float, not a vector", blk_name(r));
-        return a->num;
+    rd_fill(r);
+    r->have = 0;
+    if (r->kind == RI_AST) {
+        double f = ev_next_float(r->ev, &r->c);
+        r->last = r->c.last;
+        return f;
     }
-    double f = ev_next_float(r->ev, &r->c);
-    r->last = r->c.last;
-    return f;
+    r->last = r->span;
+    if (r->kind != RI_NUM) ev_error(r->ev, r->span, "%s: expected a float, not a vector", blk_name(r));
+    return r->it.v[0];
 }
 
 static V3 rd_vec(Rd *r)
 {
-    if (r->fast) {
-        const Ast *a = r->blk->kids[r->i++];
-        r->last = a->span;
-        if (a->kind == A_NUM) return v3(a->num, a->num, a->num);
-        double x = a->kids[0]->num, y = a->kids[1]->num, z = a->nkids > 2 ? a->kids[2]->num : 0.0;
-        return v3(x, y, z);
+    rd_fill(r);
+    r->have = 0;
+    if (r->kind == RI_AST) {
+        V3 v = ev_next_vector(r->ev, &r->c);
+        r->last = r->c.last;
+        return v;
     }
-    V3 v = ev_next_vector(r->ev, &r->c);
-    r->last = r->c.last;
-    return v;
+    r->last = r->span;
+    const double *w = r->it.v;
+    if (r->kind == RI_NUM) return v3(w[0], w[0], w[0]);
+    return v3(w[0], w[1], r->it.n > 2 ? w[2] : 0.0);
 }
 
 /* Whether the next item is a float (an index after a face, as opposed to the next vector). */
 static int rd_next_is_float(Rd *r)
 {
-    const Ast *a = rd_peek(r);
-    if (!a) return 0;
-    if (r->fast) return a->kind == A_NUM;
-    return ev_is_expr(a) && a->kind != A_VEC;
+    if (!rd_fill(r)) return 0;
+    if (r->kind == RI_AST) return ev_is_expr(r->a) && r->a->kind != A_VEC;
+    return r->kind == RI_NUM;
 }
 
 /* The leading count n of a list block. */
@@ -105,8 +166,7 @@ static uint32_t rd_count(Rd *r)
 
 static void rd_end(Rd *r, uint32_t n, const char *what)
 {
-    const Ast *a = rd_peek(r);
-    if (a) ev_error(r->ev, a->span, "%s: more %s than the %u announced", blk_name(r), what, n);
+    if (rd_fill(r)) ev_error(r->ev, r->span, "%s: more %s than the %u announced", blk_name(r), what, n);
 }
 
 static void check_finite(Ev *ev, Span at, V3 v, const char *what)
@@ -142,6 +202,9 @@ typedef struct MeshIn {
     int ntex;                /* number of groups */
     V3 inside;
     int has_inside;
+    double (*uv)[2];         /* uv vectors (only when the scene gives them), or NULL */
+    uint32_t nuv;
+    uint32_t (*fuv)[3];      /* uv indices per face; NULL with uv: the face indices */
 } MeshIn;
 
 /* Three textures per face (mesh2 `<a,b,c>, ta, tb, tc`): POV-Ray blends the three shaded
@@ -194,7 +257,8 @@ static RgTexture *vertex_blend(Ev *ev, const VtxGroup *g, RgTexture *ta, RgTextu
     return blend_map(ev, g, 0, ta, blend_map(ev, g, 1, tb, tc));
 }
 
-static RtMesh *mesh_part(Ev *ev, const MeshIn *in, uint32_t (*f)[3], uint32_t (*fn)[3], uint32_t nf)
+static RtMesh *mesh_part(Ev *ev, const MeshIn *in, uint32_t (*f)[3], uint32_t (*fn)[3],
+                         uint32_t (*fuv)[3], uint32_t nf)
 {
     RtMesh *m = bld_alloc(ev, sizeof *m);
     m->v = (const float (*)[3])in->v;
@@ -206,6 +270,9 @@ static RtMesh *mesh_part(Ev *ev, const MeshIn *in, uint32_t (*f)[3], uint32_t (*
     m->nf = nf;
     m->inside_vec = in->inside;
     m->has_inside = in->has_inside;
+    m->uv = (const double (*)[2])in->uv;
+    m->nuv = in->nuv;
+    m->fuv = fuv;
     if (rt_mesh_build(m, arena_cb, ev) != 0) ev_error(ev, (Span){SRC_NONE, 0, 0}, "out of memory building a mesh");
     return m;
 }
@@ -220,7 +287,7 @@ static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
             if (in->ftex[i] != in->ftex[0]) single = 0;
     if (single) {
         RgObject *o = new_object(ev, RG_MESH, span);
-        RtMesh *m = mesh_part(ev, in, in->f, in->fn, in->nf);
+        RtMesh *m = mesh_part(ev, in, in->f, in->fn, in->fuv, in->nf);
         o->u.mesh.m = m;
         if (in->ftex && in->ftex[0] >= 0) {
             o->tex = in->texs[in->ftex[0]];
@@ -232,7 +299,7 @@ static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
     if (in->has_inside) {
         uint32_t (*wf)[3] = bld_alloc(ev, (size_t)in->nf * sizeof *wf);
         memcpy(wf, in->f, (size_t)in->nf * sizeof *wf);
-        whole = mesh_part(ev, in, wf, NULL, in->nf);
+        whole = mesh_part(ev, in, wf, NULL, NULL, in->nf);
     }
     int ng = in->ntex + 1;                      /* group 0: faces without their own texture */
     uint32_t *cnt = calloc((size_t)ng, sizeof *cnt);
@@ -246,14 +313,16 @@ static RgObject *mesh_object(Ev *ev, Span span, MeshIn *in)
         if (!cnt[g]) continue;
         uint32_t (*f)[3] = bld_alloc(ev, (size_t)cnt[g] * sizeof *f);
         uint32_t (*fn)[3] = in->fn ? bld_alloc(ev, (size_t)cnt[g] * sizeof *fn) : NULL;
+        uint32_t (*fu)[3] = in->fuv ? bld_alloc(ev, (size_t)cnt[g] * sizeof *fu) : NULL;
         uint32_t k = 0;
         for (uint32_t i = 0; i < in->nf; i++) {
             if (in->ftex[i] + 1 != g) continue;
             memcpy(f[k], in->f[i], sizeof f[k]);
             if (fn) memcpy(fn[k], in->fn[i], sizeof fn[k]);
+            if (fu) memcpy(fu[k], in->fuv[i], sizeof fu[k]);
             k++;
         }
-        RtMesh *m = mesh_part(ev, in, f, fn, cnt[g]);
+        RtMesh *m = mesh_part(ev, in, f, fn, fu, cnt[g]);
         m->whole = whole;
         if (g > 0 && in->vgrp && in->vgrp[g - 1]) in->vgrp[g - 1]->part = m;
         RgObject *o = new_object(ev, RG_MESH, span);
@@ -337,6 +406,7 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
     Buf vb = {NULL, 0, 0, sizeof(float[3])}, nb = {NULL, 0, 0, sizeof(float[3])};
     Buf fb = {NULL, 0, 0, sizeof(uint32_t[3])}, fnb = {NULL, 0, 0, sizeof(uint32_t[3])};
     Buf tb = {NULL, 0, 0, sizeof(int32_t)};
+    Buf ub = {NULL, 0, 0, sizeof(double[2])};   /* three uv vectors per face, once any is given */
     MeshIn in;
     memset(&in, 0, sizeof in);
     int any_smooth = 0, any_tex = 0;
@@ -361,6 +431,8 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
             if (smooth) n[k] = next_unit_vector(ev, &tc, "mesh triangle normal");
         }
         int32_t tex = -1;
+        double uvs[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+        int has_uv = 0;
         const Ast *ti;
         while ((ti = ev_next(ev, &tc))) {
             if (ti->kind == A_BLOCK && ti->op == K_texture) {
@@ -368,7 +440,13 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
                 tex = tex_slot(ev, &in.texs, &in.ntex, t);
                 any_tex = 1;
             } else if (ti->kind == A_KW && ti->op == K_uv_vectors) {
-                for (int k = 0; k < 3; k++) (void)ev_next_vector(ev, &tc);   /* uv: no uv_mapping yet */
+                for (int k = 0; k < 3; k++) {
+                    V3 q = ev_next_vector(ev, &tc);
+                    check_finite(ev, tc.last, q, "mesh triangle uv vector");
+                    uvs[k][0] = q.x;
+                    uvs[k][1] = q.y;
+                }
+                has_uv = 1;
             } else {
                 bld_unexpected(ev, ti, kw_name(it->op));
             }
@@ -397,6 +475,10 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
             }
         }
         *(int32_t *)buf_push(ev, &tb, it->span) = tex;
+        if (has_uv && ub.n == 0)      /* the first face with uv: the earlier ones get <0, 0> */
+            while (ub.n < 3 * (fb.n - 1)) memset(buf_push(ev, &ub, it->span), 0, sizeof(double[2]));
+        if (has_uv || ub.n)
+            for (int k = 0; k < 3; k++) memcpy(buf_push(ev, &ub, it->span), uvs[k], sizeof uvs[k]);
     }
     if (fb.n == 0) ev_error(ev, block->span, "No triangles in triangle mesh.");
     if (ndegen)
@@ -412,6 +494,13 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
     free(fnb.p);
     if (any_tex) in.ftex = buf_to_arena(ev, &tb);
     free(tb.p);
+    if (ub.n) {                       /* uv vectors k of face i: 3i + k */
+        in.nuv = (uint32_t)ub.n;
+        in.uv = buf_to_arena(ev, &ub);
+        in.fuv = bld_alloc(ev, (size_t)in.nf * sizeof *in.fuv);
+        for (uint32_t i = 0; i < in.nf; i++)
+            for (int k = 0; k < 3; k++) in.fuv[i][k] = 3 * i + (uint32_t)k;
+    }
     return mesh_object(ev, block->span, &in);
 }
 
@@ -450,7 +539,7 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
     int32_t *tex = NULL;
     if (with_tex) tex = malloc((size_t)(cnt ? cnt : 1) * 3 * sizeof *tex);   /* ta tb tc */
     if (with_tex && !tex) ev_error(ev, blk->span, "out of memory reading a mesh");
-    int is_face = blk->op == K_face_indices;
+    int is_face = blk->op == K_face_indices, is_uv = blk->op == K_uv_indices;
     for (uint32_t i = 0; i < cnt; i++) {
         if (!rd_peek(&r)) rd_short(&r, "index triples", cnt, i);
         V3 p = rd_vec(&r);
@@ -460,6 +549,8 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
             if (!(x >= 0 && x < (double)limit) || x != floor(x)) {
                 if (is_face)
                     ev_error(ev, r.last, "Mesh face index out of range: %g (vertex_vectors has %u)", x, limit);
+                if (is_uv)
+                    ev_error(ev, r.last, "Mesh UV index out of range: %g (uv_vectors has %u)", x, limit);
                 ev_error(ev, r.last, "Mesh normal index out of range: %g (normal_vectors has %u)", x, limit);
             }
             f[i][k] = (uint32_t)x;
@@ -549,7 +640,7 @@ static RgObject *mesh2_block(Ev *ev, const Ast *block, EvCursor *c)
 {
     MeshIn in;
     memset(&in, 0, sizeof in);
-    const Ast *fi = NULL, *ni = NULL;
+    const Ast *fi = NULL, *ni = NULL, *ui = NULL;
     int have_v = 0, per_vertex = 0, any_tex = 0;
     const Ast *it;
     while ((it = ev_peek(ev, c))) {
@@ -566,28 +657,23 @@ static RgObject *mesh2_block(Ev *ev, const Ast *block, EvCursor *c)
             have_v = 1;
             break;
         case K_normal_vectors: in.vn = read_vectors(ev, it, &in.nn, 1); break;
-        case K_uv_vectors: {            /* read and checked; uv_mapping is not supported yet */
+        case K_uv_vectors: {            /* kept as given (double, as POV-Ray stores them) */
             Rd r;
             rd_init(ev, &r, it);
             uint32_t n = rd_count(&r);
+            in.uv = n ? bld_alloc(ev, (size_t)n * sizeof *in.uv) : NULL;
             for (uint32_t i = 0; i < n; i++) {
                 if (!rd_peek(&r)) rd_short(&r, "vectors", n, i);
-                (void)rd_vec(&r);
+                V3 q = rd_vec(&r);
+                check_finite(ev, r.last, q, "mesh2 uv vector");
+                in.uv[i][0] = q.x;
+                in.uv[i][1] = q.y;
             }
             rd_end(&r, n, "vectors");
+            in.nuv = n;
             break;
         }
-        case K_uv_indices: {
-            Rd r;
-            rd_init(ev, &r, it);
-            uint32_t n = rd_count(&r);
-            for (uint32_t i = 0; i < n; i++) {
-                if (!rd_peek(&r)) rd_short(&r, "index triples", n, i);
-                (void)rd_vec(&r);
-            }
-            rd_end(&r, n, "index triples");
-            break;
-        }
+        case K_uv_indices: ui = it; break;
         case K_texture_list: {
             EvCursor tc;
             ev_cursor_init(ev, &tc, it);
@@ -636,6 +722,20 @@ done:
                                  "but normal_vectors has %u (no normal_indices given)", i, f[i][k], in.nn);
         fn = f;
     }
+    /* uv indices: uv_indices, else the face indices when there are as many uv vectors as
+     * vertices, else all uv vector 0 when there is only one (POV-Ray's rules) */
+    if (ui) {
+        uint32_t nui;
+        in.fuv = read_indices(ev, ui, &nui, in.uv ? in.nuv : 1, 0, 0, NULL, NULL, NULL);
+        if (nui != nf)
+            ev_error(ev, ui->span, "uv_indices has %u entries but face_indices has %u", nui, nf);
+        if (!in.uv) in.fuv = NULL;     /* no uv vectors: POV-Ray takes the one uv <0, 0> */
+    } else if (in.uv && in.nuv != in.nv) {
+        if (in.nuv != 1)
+            ev_error(ev, fi->span, "mesh2: uv_vectors has %u entries but vertex_vectors has %u: "
+                     "uv_indices are needed", in.nuv, in.nv);
+        in.fuv = bld_alloc(ev, (size_t)(nf ? nf : 1) * sizeof *in.fuv);   /* zeroed: all 0 */
+    }
     /* drop degenerate faces (as POV-Ray does), keep the arrays parallel */
     uint32_t (*ff)[3] = fn == f && fn ? bld_alloc(ev, (size_t)nf * sizeof *ff) : NULL;
     if (ff) { memcpy(ff, f, (size_t)nf * sizeof *ff); fn = ff; }
@@ -645,6 +745,7 @@ done:
         if (k != i) {
             memcpy(f[k], f[i], sizeof f[k]);
             if (fn) memcpy(fn[k], fn[i], sizeof fn[k]);
+            if (in.fuv) memcpy(in.fuv[k], in.fuv[i], sizeof in.fuv[k]);
             if (in.ftex) in.ftex[k] = in.ftex[i];
         }
         if (fn && !smooth_ok(in.v[f[k][0]], in.v[f[k][1]], in.v[f[k][2]], in.vn[fn[k][0]],

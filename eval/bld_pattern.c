@@ -1,7 +1,9 @@
 /* bld_pattern.c — pattern keywords, pattern modifiers, warps and blend maps (color_map, pigment_map, normal_map, slope_map) for the pigment and normal builders. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "eval/bld.h"
 #include "render/accel.h"
 #include "render/pattern.h"
@@ -51,6 +53,8 @@ int bld_pattern_kind(int kw)
     case K_wood: return RT_PAT_WOOD;
     case K_wrinkles: return RT_PAT_WRINKLES;
     case K_pigment_pattern: return RT_PAT_CALLBACK;
+    case K_tiling: return RT_PAT_TILING;
+    case K_density_file: return RT_PAT_DENSITY;
     case K_object: return RT_PAT_OBJECT;
     default: return -1;
     }
@@ -284,6 +288,10 @@ static int pattern_mod(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat, Xform
         pat->exterior_factor = ev_next_float(ev, c);
         return 1;
     case K_max_iteration: pat->max_iter = (int)ev_next_float(ev, c); return 1;
+    case K_interpolate:
+        if (pat->kind != RT_PAT_DENSITY) return 0;
+        pat->interpolate = (int)ev_next_float(ev, c);
+        return 1;
     default: return 0;
     }
 }
@@ -297,6 +305,35 @@ static double pigment_pattern_value(void *ctx, V3 p)
 static double object_pattern_value(void *ctx, V3 p)
 {
     return rt_inside((const RgObject *)ctx, p) ? 1.0 : 0.0;
+}
+
+static void *density_alloc(void *ctx, size_t n) { return bld_alloc((Ev *)ctx, n); }
+
+/* density_file df3 "file": read once per scene (files are found as written, beside the file
+ * the item is in, then on the include path). */
+static const RtDensityFile *density_file(Ev *ev, EvCursor *c, Span at)
+{
+    const Ast *k = ev_next(ev, c);
+    if (!k || k->kind != A_KW || k->op != K_df3)
+        ev_error(ev, k ? k->span : at, "density_file needs the file type df3");
+    Value v;
+    const Ast *ns = ev_peek(ev, c);
+    if (!ns || !ev_is_expr(ns)) ev_error(ev, ns ? ns->span : at, "density_file needs a file name");
+    ev_next_value(ev, c, &v);
+    if (v.kind != V_STRING) ev_error(ev, ns->span, "expected a file name string, not %s", ev_kind_name(v.kind));
+    const char *name = v.u.s->s;
+    char *path = NULL;
+    if (access(name, R_OK) == 0) path = strdup(name);
+    else {
+        const SrcFile *from = ns->span.file != SRC_NONE ? src_get(ev->src, ns->span.file) : NULL;
+        path = src_find(ev->src, name, from ? from->path : NULL);
+    }
+    if (!path) ev_error(ev, ns->span, "cannot find density file \"%s\"", name);
+    RtDensityFile *d = bld_alloc(ev, sizeof *d);
+    const char *err = rt_density_load(path, density_alloc, ev, d);
+    free(path);
+    if (err) ev_error(ev, ns->span, "%s \"%s\"", err, name);
+    return d;
 }
 
 /* The pattern keyword `it` and its own operands (gradient V, mandel N, julia V, N, ...).
@@ -314,6 +351,14 @@ static void pattern_start(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat)
     pat->noise_generator = ng;
     switch (it->op) {
     case K_gradient: pat->gradient = ev_next_vector(ev, c); break;
+    case K_density_file: pat->extra = density_file(ev, c, it->span); break;
+    case K_tiling: {
+        int n = (int)ev_next_float(ev, c);
+        if (n < 1 || n > 27) ev_error(ev, c->last, "tiling pattern type must be 1 to 27, not %d", n);
+        if (!rt_tiling_supported(n)) ev_error(ev, c->last, "tiling %d is not supported yet", n);
+        pat->tiling_type = n;
+        break;
+    }
     case K_spiral1: case K_spiral2: pat->arms = (int)ev_next_float(ev, c); break;
     case K_mandel: pat->max_iter = (int)ev_next_float(ev, c); break;
     case K_julia: {
@@ -379,6 +424,18 @@ static void pattern_start(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat)
     }
     default: break;
     }
+}
+
+/* A pattern of the given kind that keeps the warps and noise generator given before it (for
+ * the patterns whose items are read elsewhere: function, image_pattern, bump_map). */
+static void pattern_reset(RtPattern *pat, RtPatKind kind)
+{
+    const RtWarp *warps = pat->warps;
+    int nwarps = pat->nwarps, ng = pat->noise_generator;
+    rt_pattern_init(pat, kind);
+    pat->warps = warps;
+    pat->nwarps = nwarps;
+    pat->noise_generator = ng;
 }
 
 static RgColor value_color(Ev *ev, Span at, const Value *v)
@@ -592,13 +649,100 @@ static void pigment_list(Ev *ev, EvCursor *c, RtPigmentPattern *pp, int max)
     pp->nsub = 0;
 }
 
+/* ---- uv_mapping ---------------------------------------------------------------------------- */
+
+/* POV-Ray turns `uv_mapping` into a pattern of its own whose one map entry is the rest of the
+ * body: the entry is evaluated at <u, v, 0> of the hit (its own transforms apply to that point;
+ * object transforms applied later do not move it — measured). The wrappers below are a PLAIN
+ * pattern with uv_mapping set and one sub-pigment / sub-normal. */
+static const double uv_zero[1] = { 0.0 };
+
+static RgPigment *uv_wrap_pigment(Ev *ev, const RgPigment *inner)
+{
+    RtPigmentPattern *pp = bld_alloc(ev, sizeof *pp);
+    rt_pattern_init(&pp->pat, RT_PAT_PLAIN);
+    pp->pat.noise_generator = RT_NOISE_RANGE_CORRECTED;
+    pp->pat.uv_mapping = 1;
+    const RgPigment **sub = bld_alloc(ev, sizeof *sub);
+    sub[0] = inner;
+    pp->nsub = 1;
+    pp->sub_value = uv_zero;
+    pp->sub = sub;
+    RgPigment *w = bld_alloc(ev, sizeof *w);
+    w->kind = RG_PIG_PATTERN;
+    w->pattern = pp;
+    return w;
+}
+
+static int pig_is_uv(const RgPigment *p)
+{
+    return p && p->kind == RG_PIG_PATTERN && p->pattern
+           && ((const RtPigmentPattern *)p->pattern)->pat.uv_mapping;
+}
+
+static RgNormal *uv_wrap_normal(Ev *ev, const RgNormal *inner)
+{
+    RtNormalPattern *np = bld_alloc(ev, sizeof *np);
+    rt_normal_pattern_init(np, RT_PAT_PLAIN);
+    np->pat.noise_generator = RT_NOISE_RANGE_CORRECTED;
+    np->pat.uv_mapping = 1;
+    const RgNormal **sub = bld_alloc(ev, sizeof *sub);
+    sub[0] = inner;
+    np->nsub = 1;
+    np->sub_value = uv_zero;
+    np->sub = sub;
+    RgNormal *w = bld_alloc(ev, sizeof *w);
+    w->kind = K_uv_mapping;
+    w->amount = inner->amount;
+    w->pattern = np;
+    return w;
+}
+
+/* texture { uv_mapping BODY }: the tracer evaluates a texture's pigments and normals at the
+ * world point, so the uv mapping is pushed down into every layer's pigment and normal, and
+ * into texture maps (their pattern evaluated at <u, v, 0>, their head transform moved into
+ * the warp list, their textures pushed down too). */
+static RgTexture *uv_push_texture(Ev *ev, const RgTexture *t, Span at, int depth)
+{
+    if (!t) return NULL;
+    if (depth > 32) ev_error(ev, at, "texture maps nested too deeply for uv_mapping");
+    RgTexture *r = bld_tex_copy_layer(ev, t);
+    if (r->tmap) {
+        const RtTextureMap *om = r->tmap;
+        RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+        *tm = *om;
+        tm->pat.uv_mapping = 1;
+        if (tm->xf) {
+            RtWarp *w = bld_alloc(ev, sizeof *w * (size_t)(tm->pat.nwarps + 1));
+            rt_warp_init(&w[0], RT_WARP_TRANSFORM);
+            w[0].xf = *tm->xf;
+            if (tm->pat.nwarps) memcpy(w + 1, tm->pat.warps, sizeof *w * (size_t)tm->pat.nwarps);
+            tm->pat.warps = w;
+            tm->pat.nwarps++;
+            tm->xf = NULL;
+        }
+        const RgTexture **subs = bld_alloc(ev, sizeof *subs * (size_t)(om->n ? om->n : 1));
+        for (int i = 0; i < om->n; i++) subs[i] = uv_push_texture(ev, om->tex[i], at, depth + 1);
+        tm->tex = subs;
+        r->tmap = tm;
+    } else {
+        if (r->pigment && !pig_is_uv(r->pigment)) r->pigment = uv_wrap_pigment(ev, r->pigment);
+        if (r->normal && r->normal->pattern
+            && !((const RtNormalPattern *)r->normal->pattern)->pat.uv_mapping)
+            r->normal = uv_wrap_normal(ev, r->normal);
+    }
+    r->next_layer = uv_push_texture(ev, t->next_layer, at, depth + 1);
+    return r;
+}
+
 /* A copy of pigment p moved by t, with its sub-pigments (which are evaluated at the world
  * point) moved too. */
 RgPigment *bld_pattern_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t)
 {
     RgPigment *r = bld_alloc(ev, sizeof *r);
     *r = *p;
-    bld_xf_apply(ev, &r->xf, t);
+    if (pig_is_uv(p)) return r;     /* uv_mapping: object transforms do not move it (POV) */
+    bld_xf_apply(ev, &r->xf, t);    /* RG_PIG_IMAGE too: its xf is the image's head transform */
     if (r->kind == RG_PIG_PATTERN && r->pattern) {
         const RtPigmentPattern *op = r->pattern;
         if (op->nsub > 0) {
@@ -615,6 +759,30 @@ RgPigment *bld_pattern_xf_pigment(Ev *ev, const RgPigment *p, const Xform *t)
 
 int bld_pigment_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgPigment *p, int *owned)
 {
+    if (it->kind == A_FUNCTION) {           /* function { } pattern (eval/fn_pattern.c) */
+        RtPigmentPattern *pp = pig_pattern_own(ev, p, owned);
+        pattern_reset(&pp->pat, RT_PAT_CALLBACK);
+        bld_function_pattern(ev, c, it, &pp->pat);
+        return 1;
+    }
+    if (it->kind == A_BLOCK && it->op == K_image_pattern) {     /* eval/bld_image.c */
+        RtPigmentPattern *pp = pig_pattern_own(ev, p, owned);
+        pattern_reset(&pp->pat, RT_PAT_IMAGE);
+        bld_image_pattern(ev, it, &pp->pat);
+        return 1;
+    }
+    if (it->kind == A_BLOCK && it->op == K_image_map) {         /* p becomes RG_PIG_IMAGE */
+        bld_image_map_pigment(ev, it, p);
+        *owned = 0;
+        return 1;
+    }
+    if (it->kind == A_KW && it->op == K_uv_mapping) {           /* the rest of the body, uv mapped */
+        bld_pigment_pattern_done(ev, p, *owned);
+        RgPigment *inner = bld_pigment_body(ev, c, p);
+        *p = *uv_wrap_pigment(ev, inner);
+        *owned = 0;
+        return 1;
+    }
     if ((it->kind == A_KW || it->kind == A_BLOCK) && bld_pattern_kind(it->op) >= 0
         && !(it->kind == A_BLOCK && it->op != K_pigment_pattern && it->op != K_object
              && it->op != K_slope)) {
@@ -713,6 +881,38 @@ static RtNormalPattern *nrm_pattern_own(Ev *ev, RgNormal *n, int *owned)
 
 int bld_normal_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgNormal *n, int *owned)
 {
+    if (it->kind == A_FUNCTION || (it->kind == A_BLOCK && it->op == K_image_pattern)) {
+        RtNormalPattern *np = nrm_pattern_own(ev, n, owned);
+        if (it->kind == A_FUNCTION) {
+            pattern_reset(&np->pat, RT_PAT_CALLBACK);
+            bld_function_pattern(ev, c, it, &np->pat);
+            n->kind = K_function;
+        } else {
+            pattern_reset(&np->pat, RT_PAT_IMAGE);
+            bld_image_pattern(ev, it, &np->pat);
+            n->kind = K_image_pattern;
+        }
+        np->bump_map = 0;
+        if (next_is_expr(ev, c)) n->amount = ev_next_float(ev, c);
+        return 1;
+    }
+    if (it->kind == A_BLOCK && it->op == K_bump_map) {          /* eval/bld_image.c */
+        RtNormalPattern *np = nrm_pattern_own(ev, n, owned);
+        pattern_reset(&np->pat, RT_PAT_IMAGE);
+        np->bump_map = 1;
+        np->bump_size = n->amount;
+        bld_bump_map(ev, it, np);
+        n->amount = np->bump_size;
+        n->kind = K_bump_map;
+        return 1;
+    }
+    if (it->kind == A_KW && it->op == K_uv_mapping) {           /* the rest of the body, uv mapped */
+        bld_normal_pattern_done(ev, n, *owned);
+        RgNormal *inner = bld_normal_body(ev, c, n);
+        *n = *uv_wrap_normal(ev, inner);
+        *owned = 0;
+        return 1;
+    }
     if ((it->kind == A_KW || (it->kind == A_BLOCK && (it->op == K_slope || it->op == K_pigment_pattern)))
         && bld_pattern_kind(it->op) >= 0 && it->op != K_object) {
         RtNormalPattern *np = nrm_pattern_own(ev, n, owned);
@@ -838,8 +1038,31 @@ static RtTextureMap *tex_map_own(Ev *ev, RgTexture *t, int *owned)
 
 int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, int *owned)
 {
+    if (it->kind == A_FUNCTION || (it->kind == A_BLOCK && it->op == K_image_pattern)) {
+        RtTextureMap *tm = tex_map_own(ev, t, owned);
+        if (it->kind == A_FUNCTION) {
+            pattern_reset(&tm->pat, RT_PAT_CALLBACK);
+            bld_function_pattern(ev, c, it, &tm->pat);
+        } else {
+            pattern_reset(&tm->pat, RT_PAT_IMAGE);
+            bld_image_pattern(ev, it, &tm->pat);
+        }
+        return 1;
+    }
+    if (it->kind == A_BLOCK && it->op == K_material_map) {      /* eval/bld_image.c */
+        bld_material_map(ev, it, t);
+        *owned = 0;
+        return 1;
+    }
+    if (it->kind == A_KW && it->op == K_uv_mapping) {           /* the rest of the body, uv mapped */
+        bld_texture_pattern_done(ev, t, *owned, it->span);
+        RgTexture *inner = bld_texture_body(ev, c);
+        *t = *uv_push_texture(ev, inner, it->span, 0);
+        *owned = 0;
+        return 1;
+    }
     if ((it->kind == A_KW || (it->kind == A_BLOCK && (it->op == K_slope || it->op == K_pigment_pattern)))
-        && bld_pattern_kind(it->op) >= 0 && it->op != K_object && it->op != K_average) {
+        && bld_pattern_kind(it->op) >= 0 && it->op != K_object) {
         RtTextureMap *tm = tex_map_own(ev, t, owned);
         pattern_start(ev, c, it, &tm->pat);
         int nd = rt_pattern_discrete_count(tm->pat.kind);
@@ -872,7 +1095,7 @@ int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, i
     if (it->kind == A_BLOCK && it->op == K_texture_map) {
         RtTextureMap *tm = tex_map_own(ev, t, owned);
         const void **subs;
-        tm->n = sub_map(ev, it, MAP_TEXTURE, &tm->value, &subs, 0);
+        tm->n = sub_map(ev, it, MAP_TEXTURE, &tm->value, &subs, tm->pat.kind == RT_PAT_AVERAGE);
         tm->tex = (const RgTexture *const *)subs;
         return 1;
     }
@@ -883,8 +1106,57 @@ int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, i
     return 0;
 }
 
+/* texture { average texture_map { [w T]... } }: POV-Ray shades every texture and takes the
+ * weighted mean. The tracer blends two textures of a map by their weights, so the average
+ * becomes a chain of two-entry maps on a constant pattern: node k blends T_k (weight
+ * w_k / (w_k + ... + w_n)) with node k+1. */
+static double const_pattern_value(void *ctx, V3 p)
+{
+    (void)p;
+    return *(const double *)ctx;
+}
+
+static const RgTexture *average_chain(Ev *ev, const RtTextureMap *avg, int k, double rest)
+{
+    if (k == avg->n - 1) return avg->tex[k];
+    double w = avg->value[k];
+    RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+    rt_pattern_init(&tm->pat, RT_PAT_CALLBACK);
+    tm->pat.noise_generator = RT_NOISE_RANGE_CORRECTED;
+    tm->pat.nwaves = 10;
+    double *c = bld_alloc(ev, sizeof *c);
+    *c = rest != 0.0 ? 1.0 - w / rest : 0.0;    /* weight of entry 0 is 1 - c */
+    if (*c >= 1.0) *c = 1.0 - 1e-12;            /* (the wave folds values >= 1.00001) */
+    tm->pat.cb = const_pattern_value;
+    tm->pat.cb_ctx = c;
+    tm->pat.cb_raw = 1;
+    static const double vals[2] = { 0.0, 1.0 };
+    const RgTexture **subs = bld_alloc(ev, sizeof *subs * 2);
+    subs[0] = avg->tex[k];
+    subs[1] = average_chain(ev, avg, k + 1, rest - w);
+    tm->n = 2;
+    tm->value = vals;
+    tm->tex = subs;
+    RgTexture *node = bld_tex_copy_layer(ev, bld_default_texture(ev));
+    node->normal = NULL;
+    node->next_layer = NULL;
+    node->tmap = tm;
+    return node;
+}
+
 void bld_texture_pattern_done(Ev *ev, RgTexture *t, int owned, Span at)
 {
+    if (t->tmap && ((const RtTextureMap *)t->tmap)->pat.kind == RT_PAT_AVERAGE) {
+        /* (also when not owned: transforms after the map copied it; the chain is new data) */
+        const RtTextureMap *avg = t->tmap;
+        if (avg->n == 0) ev_error(ev, at, "texture average needs a texture_map");
+        double total = 0.0;
+        for (int i = 0; i < avg->n; i++) total += avg->value[i];
+        const RgTexture *r = average_chain(ev, avg, 0, total);
+        t->tmap = r->tmap;      /* n == 1: the one texture's map (or none) */
+        if (!r->tmap) *t = *r;
+        return;
+    }
     if (!t->tmap || !owned) return;
     RtTextureMap *tm = (RtTextureMap *)t->tmap;
     if (tm->pat.noise_generator == 0) tm->pat.noise_generator = ev->scene->globals.noise_generator;
@@ -897,6 +1169,7 @@ void bld_texture_pattern_done(Ev *ev, RgTexture *t, int owned, Span at)
 const void *bld_pattern_xf_texmap(Ev *ev, const void *tmap, const Xform *t)
 {
     const RtTextureMap *om = tmap;
+    if (om->pat.uv_mapping) return om;      /* uv_mapping: object transforms do not move it */
     RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
     *tm = *om;
     bld_xf_apply(ev, &tm->xf, t);

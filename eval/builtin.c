@@ -6,6 +6,9 @@
 #include <time.h>
 #include "eval/evcore.h"
 #include "render/accel.h"
+#include "render/noise.h"
+#include "render/shape.h"
+#include "render/tolerance.h"
 #include "render/xform.h"
 
 static void nargs(Ev *ev, const Ast *e, unsigned lo, unsigned hi)
@@ -246,6 +249,56 @@ static const struct { KwId kw; double (*fn)(double); } libm1[] = {
     {K_sin, sin}, {K_sinh, sinh}, {K_sqrt, sqrt}, {K_tan, tan}, {K_tanh, tanh},
 };
 
+/* trace(Object, Start, Direction [, Normal]): the first hit of the ray with the object (its
+ * transforms, CSG, clipped_by and bounded_by included), as POV-Ray: <0,0,0> and a <0,0,0>
+ * normal when there is none; the normal is the solid's outward one, not turned to the ray. */
+static void b_trace(Ev *ev, const Ast *e, Value *out)
+{
+    nargs(ev, e, 3, 4);
+    RgObject *o = AO(ev, e, 0);
+    V3 start = AV(ev, e, 1), dir = AV(ev, e, 2);
+    Value *nslot = NULL, tmp;
+    if (e->nkids == 4) {
+        const Ast *n = e->kids[3];
+        if (n->kind == A_IDENT) {
+            nslot = ev_lookup(ev, n->str);
+            if (!nslot)
+                ev_error(ev, n->span, "trace: the normal argument '%s' must be a declared "
+                         "identifier", n->str);
+        } else if (n->kind == A_INDEX) {
+            nslot = ev_index_slot(ev, n, &tmp);
+        } else {
+            ev_error(ev, n->span, "trace: the normal argument must be an identifier");
+        }
+    }
+    V3 p = v3(0, 0, 0), nrm = v3(0, 0, 0);
+    double len = v3_len(dir);
+    if (len > 0) {
+        V3 d = v3_scale(dir, 1.0 / len);
+        RtIsect hit;
+        uint64_t tests = 0;
+        if (rt_obj_nearest(NULL, o, start, d, 0.0, TOL_MAX_DIST, 0, &hit, &tests)) {
+            p = v3_madd(start, d, hit.t);
+            nrm = v3_norm(hit.n);
+        }
+    }
+    if (nslot) set_vec(nslot, nrm);
+    set_vec(out, p);
+}
+
+/* vturbulence(Lambda, Omega, Octaves, V): POV's DTurbulence at V */
+static void b_vturbulence(Ev *ev, const Ast *e, Value *out)
+{
+    nargs(ev, e, 4, 4);
+    RtTurb t;
+    rt_turb_default(&t);
+    t.lambda = A(ev, e, 0);
+    t.omega = A(ev, e, 1);
+    t.octaves = (int)A(ev, e, 2);
+    t.turbulence = v3(1, 1, 1);
+    set_vec(out, rt_dturbulence(AV(ev, e, 3), &t));
+}
+
 void ev_builtin(Ev *ev, const Ast *e, Value *out)
 {
     double r;
@@ -403,9 +456,11 @@ void ev_builtin(Ev *ev, const Ast *e, Value *out)
     case K_strupr: b_case(ev, e, out, 1); return;
     case K_strlwr: b_case(ev, e, out, 0); return;
     case K_datetime: b_datetime(ev, e, out); return;
+    case K_trace: b_trace(ev, e, out); return;
+    case K_vturbulence: b_vturbulence(ev, e, out); return;
     case K_internal:
         nargs(ev, e, 1, 1);
-        ev_error(ev, e->span, "internal function %d is not supported yet", (int)A(ev, e, 0));
+        ev_error(ev, e->span, "internal(%d) can only be the body of a function", (int)A(ev, e, 0));
     default:
         ev_error(ev, e->span, "'%s' is not supported yet", kw_name((KwId)e->op));
     }

@@ -49,6 +49,11 @@ struct EvFunc {
     Value *captured;
     int ncaptured;
     Xform *xf;                  /* `function { transform { ... } }`: a vector function */
+    /* added with the function compiler (H16): the compiled program (render/fnvm.h), made at
+     * declaration by ev_fn_compile; NULL when the body cannot be compiled, with the reason */
+    const struct RtFn *prog;
+    const char *cerr;
+    Span cerr_at;
 };
 
 typedef struct EvInc { uint32_t file; Ast *ast; } EvInc;   /* parsed include file */
@@ -130,6 +135,10 @@ double ev_rand_next(Ev *ev, int stream, Span at);
 /* func.c */
 void ev_make_function(Ev *ev, const Ast *node, Value *out);
 void ev_call_function(Ev *ev, const Ast *call, EvFunc *fn, Value *out);
+
+/* fn_compile.c: compiles fn (called by ev_make_function) into fn->prog, or sets fn->cerr and
+ * fn->cerr_at; identifiers are resolved now, in the current scope. */
+void ev_fn_compile(Ev *ev, EvFunc *fn);
 
 /* macro.c */
 void ev_macro_enter(Ev *ev, const Ast *call, const Ast *macro);  /* binds args, pushes frame */

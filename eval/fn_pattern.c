@@ -1,8 +1,29 @@
-/* fn_pattern.c — `function { }` used as a pigment/normal/texture pattern (stub until the function compiler lands). */
+/* fn_pattern.c — `function { }` used as a pigment/normal/texture pattern: its compiled program as an RT_PAT_CALLBACK. */
 #include "eval/bld.h"
+#include "eval/evcore.h"
+#include "render/fnvm.h"
 
 void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat)
 {
-    (void)c; (void)pat;
-    ev_error(ev, it->span, "function patterns are not supported yet");
+    (void)c;
+    if (!it || it->kind != A_FUNCTION)
+        ev_error(ev, it ? it->span : (Span){SRC_NONE, 0, 0}, "expected function { ... }");
+    Value v;
+    ev_make_function(ev, it, &v);
+    const EvFunc *fn = v.u.fn;
+    if (!fn->prog)
+        ev_error(ev, fn->cerr ? fn->cerr_at : it->span, "function pattern: %s",
+                 fn->cerr ? fn->cerr : "this function cannot be used as a pattern");
+    if (fn->prog->ncomp != 1)
+        ev_error(ev, it->span, "a function pattern must return a float (use a member such as .red)");
+    /* keep the warps and noise generator given before it (as for any pattern keyword) */
+    const RtWarp *warps = pat->warps;
+    int nwarps = pat->nwarps, ng = pat->noise_generator;
+    rt_pattern_init(pat, RT_PAT_CALLBACK);
+    pat->warps = warps;
+    pat->nwarps = nwarps;
+    pat->noise_generator = ng;
+    pat->cb = rt_fn_pattern;
+    pat->cb_ctx = (void *)fn->prog;
+    pat->cb_raw = 0;
 }

@@ -1,6 +1,7 @@
-/* func.c — user `function` values: making them from A_FUNCTION and calling them. */
+/* func.c — user `function` values: making them from A_FUNCTION (compiled at once) and calling them. */
 #include <string.h>
 #include "eval/evcore.h"
+#include "render/fnvm.h"
 #include "render/xform.h"
 
 #define EV_FN_DEPTH_MAX 1000
@@ -98,18 +99,42 @@ void ev_make_function(Ev *ev, const Ast *node, Value *out)
         if (tv.kind == V_TRANSFORM) fn->xf = tv.u.xf;
     }
     capture(ev, fn);
+    ev_fn_compile(ev, fn);
     out->kind = V_FUNCTION;
     out->n = 0;
     out->u.fn = fn;
 }
 
+/* A call of a compiled function: the same program the renderer runs. */
+static void call_compiled(Ev *ev, const Ast *call, const RtFn *p, Value *out)
+{
+    if ((int)call->nkids != p->nparams)
+        ev_error(ev, call->span, "function '%s' takes %d argument%s, not %u",
+                 call->str ? call->str : "?", p->nparams, p->nparams == 1 ? "" : "s",
+                 call->nkids);
+    double args[RT_FN_MAX_PARAMS];
+    for (int i = 0; i < p->nparams; i++) {
+        Value v;
+        ev_eval(ev, call->kids[i], &v);
+        if (v.kind != V_FLOAT)
+            ev_error(ev, call->kids[i]->span, "function arguments must be floats, not %s",
+                     ev_value_desc(&v));
+        args[i] = v.u.f;
+    }
+    double r[5];
+    rt_fn_eval_vec(p, args, r);
+    if (p->ncomp == 1) { ev_set_float(out, r[0]); return; }
+    out->kind = p->ncomp == 5 ? V_COLOR : V_VECTOR;
+    out->n = p->ncomp;
+    memcpy(out->u.v, r, sizeof r);
+}
+
 void ev_call_function(Ev *ev, const Ast *call, EvFunc *fn, Value *out)
 {
     EvCore *core = ev->core;
-    if (fn->internal >= 0)
-        ev_error(ev, call->span, "internal function %d is not supported yet", fn->internal);
-    if (!fn->expr && !fn->xf)
-        ev_error(ev, call->span, "pattern functions are not supported yet");
+    if (fn->prog) { call_compiled(ev, call, fn->prog, out); return; }
+    if (fn->internal >= 0 || (!fn->expr && !fn->xf))
+        ev_error(ev, call->span, "%s", fn->cerr ? fn->cerr : "this function cannot be called");
     if ((int)call->nkids != fn->nparams)
         ev_error(ev, call->span, "function '%s' takes %d argument%s, not %u",
                  call->str ? call->str : "?", fn->nparams, fn->nparams == 1 ? "" : "s",

@@ -1,6 +1,7 @@
 /* scan.l — the SDL lexer (reentrant flex): tokens with byte spans, keywords, directives, vectors. */
 %top{
 #include <stdint.h>
+#define YY_BUF_SIZE 65536
 }
 
 %{
@@ -9,14 +10,24 @@
 #include <math.h>
 #include "lexer/keywords.h"
 #include "parser/grammar.h"
+#include "parser/numlist.h"
 
 #define YYSTYPE PRT_YYSTYPE
 #define YYLTYPE PRT_YYLTYPE
 
 #define LS (yyextra)
 
-/* input always comes from an in-memory buffer (lex_start), never from a FILE */
-#define YY_INPUT(buf, result, max_size) ((void)(buf), (void)(max_size), (result) = 0)
+/* input comes from the in-memory source text (LS->text, up to LS->len), copied a chunk at a
+ * time into flex's buffer: no second copy of a big file. Token texts that outlive the token
+ * (identifiers) point into LS->text, never into flex's buffer, which refills move. */
+#define YY_INPUT(buf, result, max_size)                                         \
+    do {                                                                        \
+        size_t left_ = LS->inpos < LS->len ? (size_t)(LS->len - LS->inpos) : 0; \
+        size_t n_ = left_ < (size_t)(max_size) ? left_ : (size_t)(max_size);    \
+        memcpy((buf), LS->text + LS->inpos, n_);                                \
+        LS->inpos += (uint32_t)n_;                                              \
+        (result) = n_;                                                          \
+    } while (0)
 
 /* every rule: the token's span is [pos, pos + yyleng) */
 #define YY_USER_ACTION                                  \
@@ -39,11 +50,11 @@ static void lex_push(LexState *ls, char kind, int dir, Span at);
 static int lex_close(LexState *ls, char kind);
 static int lex_relational(const LexState *ls);
 static int lex_word(LexState *ls, const char *s, size_t n, YYSTYPE *lval);
-static double lex_number(const char *s, size_t n);
 static int lex_string(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval);
 static int lex_directive(LexState *ls, const char *s, size_t n, Span at, YYSTYPE *lval);
 static void lex_skip_to(LexState *ls, uint32_t off, yyscan_t sc);
 static void lex_macro(LexState *ls);
+static int lex_list_kw(int kw);
 %}
 
 %option reentrant bison-bridge bison-locations nodefault noyywrap
@@ -67,6 +78,19 @@ WS      [ \t\r\n\f\v]
                             yylval->node = LS->body;
                             TOK(MACRO_BODY, 0);
                         }
+                        if (LS->list_ready) { /* a list block's literal items: one token */
+                            uint32_t beg_, end_, n_;
+                            LS->list_ready = 0;
+                            n_ = prs_numlist_scan(LS->text, LS->len, LS->pos, &beg_, &end_);
+                            if (n_) {
+                                lex_skip_to(LS, end_, yyscanner);
+                                yylloc->file = LS->file;
+                                yylloc->beg = beg_;
+                                yylloc->end = end_;
+                                yylval->num = n_;
+                                TOK(NUMLIST, 1);
+                            }
+                        }
 
 {WS}+                   { /* skip */ }
 "//"[^\n]*              { /* line comment */ }
@@ -85,7 +109,7 @@ WS      [ \t\r\n\f\v]
 }
 
 {DIG}+("."{DIG}*)?{EXP}?  |
-"."{DIG}+{EXP}?         { yylval->num = lex_number(yytext, (size_t)yyleng); TOK(NUMBER, 1); }
+"."{DIG}+{EXP}?         { yylval->num = prs_number(yytext, (size_t)yyleng); TOK(NUMBER, 1); }
 
 \"([^"\\]|\\(.|\n))*\"  { if (lex_string(LS, yytext + 1, (size_t)yyleng - 2, *yylloc, yylval)) {}
                           TOK(STRING, 1); }
@@ -95,7 +119,8 @@ WS      [ \t\r\n\f\v]
                           lex_string(LS, yytext + 1, (size_t)yyleng - 1, *yylloc, yylval);
                           TOK(STRING, 1); }
 
-{ID}                    { int t = lex_word(LS, yytext, (size_t)yyleng, yylval);
+{ID}                    { int t = lex_word(LS, LS->text + yylloc->beg, (size_t)yyleng, yylval);
+                          if (t == KW_ITEM) LS->last_kw = yylval->kw;
                           TOK(t, t == IDENT || t == MEMBER || t == KW_CONST); }
 
 "#"{WS}*{ID}            { int t = lex_directive(LS, yytext, (size_t)yyleng, *yylloc, yylval);
@@ -122,6 +147,7 @@ WS      [ \t\r\n\f\v]
 "["                     { lex_push(LS, '[', 0, *yylloc); TOK('[', 0); }
 "{"                     { lex_push(LS, LS->fn_wait ? 'f' : '{', 0, *yylloc);
                           LS->fn_wait = 0;
+                          if (LS->last_tok == KW_ITEM && lex_list_kw(LS->last_kw)) LS->list_ready = 1;
                           TOK('{', 0); }
 ")"                     { lex_close(LS, '(');
                           if (LS->raw_pending && LS->nopen == LS->raw_nopen) {
@@ -160,15 +186,13 @@ int lex_start(LexState *ls, uint32_t from, void **scanner)
     if (prt_yylex_init_extra(ls, &sc)) return -1;
     if (from == 0 && ls->len >= 3 && memcmp(ls->text, "\xEF\xBB\xBF", 3) == 0)
         from = 3; /* a UTF-8 byte order mark */
-    uint32_t n = ls->len - from;
-    ls->buf = malloc((size_t)n + 2);
-    if (!ls->buf) abort();
-    memcpy(ls->buf, ls->text + from, n);
-    ls->buf[n] = ls->buf[n + 1] = '\0';
+    ls->buf = NULL;
     ls->base = from;
+    ls->inpos = from;
     ls->pos = from;
     ls->last_end = from;
-    ls->cur = prt_yy_scan_buffer(ls->buf, (yy_size_t)n + 2, sc);
+    ls->cur = prt_yy_create_buffer(NULL, YY_BUF_SIZE, sc);
+    prt_yy_switch_to_buffer(ls->cur, sc);
     *scanner = sc;
     return 0;
 }
@@ -186,10 +210,16 @@ void lex_finish(LexState *ls, void *scanner)
 /* continues scanning at byte offset off (>= the current position) */
 static void lex_skip_to(LexState *ls, uint32_t off, yyscan_t sc)
 {
-    YY_BUFFER_STATE old = ls->cur;
-    ls->cur = prt_yy_scan_buffer(ls->buf + (off - ls->base), (yy_size_t)(ls->len - off) + 2, sc);
-    prt_yy_delete_buffer(old, sc);
+    ls->inpos = off;
+    prt_yy_flush_buffer(ls->cur, sc);
     ls->pos = off;
+}
+
+/* the blocks whose items are long literal lists (mesh2) */
+static int lex_list_kw(int kw)
+{
+    return kw == K_vertex_vectors || kw == K_normal_vectors || kw == K_uv_vectors ||
+           kw == K_face_indices || kw == K_normal_indices || kw == K_uv_indices;
 }
 
 /* ---- macros whose body does not nest with the directives ----
@@ -396,37 +426,6 @@ static int lex_word(LexState *ls, const char *s, size_t n, YYSTYPE *lval)
     case KC_PREFIX: return KW_PREFIX;
     default: return KW_ITEM;
     }
-}
-
-/* Decimal to double. Exact fast path (Clinger): up to 19 significant digits that fit in 2^53
- * and a power of ten <= 22 give one correctly rounded multiply or divide; else strtod. */
-static double lex_number(const char *s, size_t n)
-{
-    static const double p10[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
-                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21,
-                                  1e22 };
-    uint64_t m = 0;
-    int digits = 0, scale = 0;
-    size_t i = 0;
-    for (; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
-        if (m == 0 && s[i] == '0') continue;
-        if (++digits > 19) goto slow;
-        m = m * 10 + (uint64_t)(s[i] - '0');
-    }
-    if (i < n && s[i] == '.') {
-        for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
-            if (m == 0 && s[i] == '0') { scale--; continue; }
-            if (++digits > 19) goto slow;
-            m = m * 10 + (uint64_t)(s[i] - '0');
-            scale--;
-        }
-    }
-    if (i < n) goto slow; /* exponent */
-    if (m == 0) return 0.0;
-    if (m > (UINT64_C(1) << 53) || scale < -22) goto slow;
-    return (double)m / p10[-scale];
-slow:
-    return strtod(s, NULL);
 }
 
 static void put_utf8(char *o, size_t *k, unsigned c)

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "parser/ast.h"
+#include "parser/numlist.h"
 
 static const char *const kind_names[A__COUNT] = {
     [A_NUM] = "NUM", [A_STR] = "STR", [A_IDENT] = "IDENT", [A_CONST] = "CONST", [A_VEC] = "VEC",
@@ -12,7 +13,7 @@ static const char *const kind_names[A__COUNT] = {
     [A_UNDEF] = "UNDEF", [A_IF] = "IF", [A_IFDEF] = "IFDEF", [A_WHILE] = "WHILE", [A_FOR] = "FOR",
     [A_SWITCH] = "SWITCH", [A_CASE] = "CASE", [A_BREAK] = "BREAK", [A_MACRO] = "MACRO",
     [A_INCLUDE] = "INCLUDE", [A_VERSION] = "VERSION", [A_MESSAGE] = "MESSAGE",
-    [A_DEFAULT] = "DEFAULT", [A_DIRECTIVE] = "DIRECTIVE",
+    [A_DEFAULT] = "DEFAULT", [A_DIRECTIVE] = "DIRECTIVE", [A_NUMLIST] = "NUMLIST",
 };
 
 const char *ast_kind_name(AstKind k)
@@ -66,6 +67,49 @@ static void put_str(FILE *out, const char *s, size_t n)
     fputc('"', out);
 }
 
+static void put_span(FILE *out, const SrcSet *s, Span sp)
+{
+    if (!s || sp.file == SRC_NONE) return;
+    int l1, c1, l2, c2;
+    src_linecol(s, sp.file, sp.beg, &l1, &c1);
+    src_linecol(s, sp.file, sp.end > sp.beg ? sp.end - 1 : sp.beg, &l2, &c2);
+    fprintf(out, " %d:%d-%d:%d", l1, c1, l2, c2);
+}
+
+static void indent(FILE *out, int depth)
+{
+    for (int i = 0; i < depth; i++) fputs("  ", out);
+}
+
+/* A_NUMLIST: its items as the NUM and VEC nodes they stand for, one level deeper */
+static void dump_numlist(FILE *out, const Ast *n, const SrcSet *s, int depth)
+{
+    PrsNumCursor c = { n->str, n->span.beg, n->span.end };
+    PrsNumItem it;
+    while (n->str && prs_numlist_next(&c, &it)) {
+        Span sp = { n->span.file, it.beg, it.end };
+        indent(out, depth);
+        if (it.n == 0) {
+            fputs("NUM ", out);
+            put_num(out, it.v[0]);
+            put_span(out, s, sp);
+            fputc('\n', out);
+            continue;
+        }
+        fputs("VEC", out);
+        put_span(out, s, sp);
+        fputc('\n', out);
+        for (int k = 0; k < it.n; k++) {
+            Span cs = { n->span.file, it.cbeg[k], it.cend[k] };
+            indent(out, depth + 1);
+            fputs("NUM ", out);
+            put_num(out, it.v[k]);
+            put_span(out, s, cs);
+            fputc('\n', out);
+        }
+    }
+}
+
 static void dump(FILE *out, const Ast *n, const SrcSet *s, int depth)
 {
     for (int i = 0; i < depth; i++) fputs("  ", out);
@@ -91,16 +135,12 @@ static void dump(FILE *out, const Ast *n, const SrcSet *s, int depth)
     case A_CASE: fputs(n->op == 0 ? " case" : n->op == 1 ? " range" : " else", out); break;
     case A_MACRO: fprintf(out, " %s params=%d", n->str ? n->str : "?", n->op); break;
     case A_MESSAGE: case A_DIRECTIVE: fprintf(out, " %s", dir_name((DirId)n->op)); break;
+    case A_NUMLIST: fprintf(out, " items=%d", n->op); break;
     default: break;
     }
-    if (s && n->span.file != SRC_NONE) {
-        int l1, c1, l2, c2;
-        src_linecol(s, n->span.file, n->span.beg, &l1, &c1);
-        src_linecol(s, n->span.file, n->span.end > n->span.beg ? n->span.end - 1 : n->span.beg,
-                    &l2, &c2);
-        fprintf(out, " %d:%d-%d:%d", l1, c1, l2, c2);
-    }
+    put_span(out, s, n->span);
     fputc('\n', out);
+    if (n->kind == A_NUMLIST) dump_numlist(out, n, s, depth + 1);
     for (uint32_t i = 0; i < n->nkids; i++) dump(out, n->kids[i], s, depth + 1);
 }
 

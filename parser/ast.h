@@ -72,6 +72,7 @@ typedef enum AstKind {
     A_KW, A_BLOCK, A_BRACKET, A_LIST, A_SEMI,
     A_DECLARE, A_UNDEF, A_IF, A_IFDEF, A_WHILE, A_FOR, A_SWITCH, A_CASE, A_BREAK, A_MACRO,
     A_INCLUDE, A_VERSION, A_MESSAGE, A_DEFAULT, A_DIRECTIVE,
+    A_NUMLIST,
     A__COUNT
 } AstKind;
 
@@ -97,7 +98,14 @@ enum { AST_LE = 256, AST_GE, AST_EQ, AST_NE };
  *   A_KW       a FUNC keyword standing alone is an item (`text { internal 1 ... }`, julia's `sqr`).
  *   A_NUM      a minus sign before a number literal is folded into it (`-1` is A_NUM -1).
  *   A_VEC      commas between components are optional (`<1 2 3>`); a trailing comma is allowed.
- *   A_CALL     commas between arguments are optional too; arguments may be blocks (`Foo(sphere{})`). */
+ *   A_CALL     commas between arguments are optional too; arguments may be blocks (`Foo(sphere{})`).
+ *   A_NUMLIST  (added 2026-12-14, meshes) a run of literal items at the start of a list block
+ *              (vertex_vectors, normal_vectors, uv_vectors, face_indices, normal_indices,
+ *              uv_indices): numbers and vectors of 2..5 numbers, each what an A_NUM or an A_VEC
+ *              of A_NUMs would be. Packed: op = the number of items, str = the source text of
+ *              span.file (the run is str[span.beg .. span.end)), no kids; read it with
+ *              parser/numlist.h (prs_numlist_next gives each item's values and span). The
+ *              items after the run (if any) are ordinary kids of the block. */
 
 typedef struct Ast Ast;
 struct Ast {

@@ -43,6 +43,9 @@ typedef struct LexState {
     int broke_vec;         /* the last closer token ended vectors left open; innermost: */
     Span broken_vec;
     Ast *body;
+    int last_kw;           /* the KwId of the last KW_ITEM token */
+    int list_ready;        /* after `vertex_vectors {` etc.: try a NUMLIST token first */
+    uint32_t inpos;        /* the next byte of text flex's buffer is filled from */
 } LexState;
 
 typedef struct PrsCtx {
@@ -230,7 +233,7 @@ static void unknown_block(PrsCtx *p, TokStr t, Span at)
 
 }
 
-%token <num> NUMBER
+%token <num> NUMBER NUMLIST
 %token <str> STRING IDENT MEMBER
 %token <kw> KW_ITEM KW_COMP KW_TEXTURE KW_FUNC KW_CONST KW_PREFIX KW_FUNCTION KW_ARRAY
 %token VEC_OPEN VEC_CLOSE LE GE EQ NE
@@ -291,6 +294,7 @@ item:
   | KW_PREFIX %prec LOWEST      { $$ = kwnode(p, A_KW, $1, @$); }
   | block                       { $$ = $1; }
   | '[' items ']'               { $$ = mkv(p, A_BRACKET, @$, $2); }
+  | NUMLIST                     { $$ = mk(p, A_NUMLIST, @$); $$->op = (int)$1; $$->str = p->lx->text; }
   | ';'                         { $$ = mk(p, A_SEMI, @$); }
   | IDENT '{' items '}'         { unknown_block(p, $1, @1); $$ = NULL; }
   | directive                   { $$ = $1; }
@@ -599,6 +603,7 @@ static const char *sym_desc(yysymbol_kind_t k)
     switch (k) {
     case YYSYMBOL_YYEOF: return "end of file";
     case YYSYMBOL_NUMBER: return "number";
+    case YYSYMBOL_NUMLIST: return "list of numbers";
     case YYSYMBOL_STRING: return "string";
     case YYSYMBOL_IDENT: return "identifier";
     case YYSYMBOL_MEMBER: return "member name";

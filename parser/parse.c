@@ -53,6 +53,7 @@ static const char *tok_kind(int t)
 {
     switch (t) {
     case NUMBER: return "NUMBER";
+    case NUMLIST: return "NUMLIST";
     case STRING: return "STRING";
     case IDENT: return "IDENT";
     case MEMBER: return "MEMBER";
@@ -83,6 +84,9 @@ int lex_dump_tokens(const SrcSet *s, Diag *d, uint32_t file, FILE *out)
         const char *k = tok_kind(t);
         if (t == MACRO_BODY)
             fprintf(out, "%d:%d %s (%u bytes)\n", line, col, k, (unsigned)(at.end - at.beg));
+        else if (t == NUMLIST)
+            fprintf(out, "%d:%d %s (%u items, %u bytes)\n", line, col, k, (unsigned)v.num,
+                    (unsigned)(at.end - at.beg));
         else if (k)
             fprintf(out, "%d:%d %s %.*s\n", line, col, k, (int)(at.end - at.beg), ls.text + at.beg);
         else

@@ -315,7 +315,7 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     hit->p = v3_madd(ray->o, ray->d, q.best.t);
     hit->n = v3_norm(n);
     hit->obj = q.best.obj;
-    hit->sub = q.best_direct ? q.best_sub : -1;
+    hit->sub = q.best_direct ? q.best_sub : q.best.sub;
     return true;
 }
 

@@ -39,7 +39,7 @@ typedef struct IsList { RtIsect *v; int n, cap; RtIsect buf[24]; } IsList;
 
 static void il_init(IsList *l) { l->v = l->buf; l->n = 0; l->cap = (int)(sizeof l->buf / sizeof l->buf[0]); }
 static void il_free(IsList *l) { if (l->v != l->buf) free(l->v); }
-static void il_push(IsList *l, double t, V3 n, const RgObject *obj)
+static void il_push(IsList *l, double t, V3 n, const RgObject *obj, int sub)
 {
     if (l->n == l->cap) {
         int nc = l->cap * 2;
@@ -56,6 +56,7 @@ static void il_push(IsList *l, double t, V3 n, const RgObject *obj)
     h->t = t;
     h->n = n;
     h->obj = obj;
+    h->sub = sub;
 }
 
 /* ---- per-scene BVHs over the children of big CSG nodes ---------------------------------- */
@@ -379,7 +380,7 @@ static void csg_collect(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, 
                 }
             }
             if (keep)
-                il_push(out, tmp.v[h].t, tmp.v[h].n, tmp.v[h].obj);
+                il_push(out, tmp.v[h].t, tmp.v[h].n, tmp.v[h].obj, tmp.v[h].sub);
         }
     }
     il_free(&tmp);
@@ -411,7 +412,7 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
             if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, r[i].t)))
                 continue;
             V3 nn = to_parent_normal(o, ops->normal(o, v3_madd(lo, ld, r[i].t), r[i].sub));
-            il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o);
+            il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o, r[i].sub);
         }
         return;
     }
@@ -421,7 +422,7 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
     for (int i = 0; i < loc.n; i++) {
         if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, loc.v[i].t)))
             continue;
-        il_push(out, loc.v[i].t, to_parent_normal(o, loc.v[i].n), loc.v[i].obj);
+        il_push(out, loc.v[i].t, to_parent_normal(o, loc.v[i].n), loc.v[i].obj, loc.v[i].sub);
     }
     il_free(&loc);
 }
@@ -476,6 +477,7 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
             best->t = r[i].t;
             best->n = inv ? v3_neg(nn) : nn;
             best->obj = o;
+            best->sub = r[i].sub;
             return true;
         }
         return false;
@@ -522,6 +524,7 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
         best->t = loc.v[bi].t;
         best->n = to_parent_normal(o, loc.v[bi].n);
         best->obj = loc.v[bi].obj;
+        best->sub = loc.v[bi].sub;
     }
     il_free(&loc);
     return bi >= 0;

@@ -1,4 +1,4 @@
-// img.cpp — the one C++ file, built only as the module prt-oiio.so: image read, write and compare, all by OpenImageIO.
+// img.cpp — the one C++ file, built only as the module prt-oiio.so: image read, write and compare, filtered texture lookups, all by OpenImageIO.
 //
 // prt does not link this (nor OpenImageIO): render/img_load.c dlopen()s prt-oiio.so and calls
 // the three C entry points at the end, which implement img.h's img_write, img_read and
@@ -6,12 +6,17 @@
 // Writes go to a temporary in the same directory (created exclusively, the extension kept),
 // renamed over the target only when complete; the signals that end a process are blocked
 // meanwhile so that an interrupt cannot leave the temporary behind.
+// Filtered lookups (img_texture*, added by H19) go through one TextureSystem per process; the
+// images prt hands over live in memory and reach the TextureSystem's cache through a small
+// ImageInput ("prtmem") that serves them, so that OIIO makes their MIP levels on the fly.
 
 #include "render/img.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/texture.h>
 
 #include <cerrno>
 #include <cmath>
@@ -20,9 +25,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <exception>
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <fcntl.h>
@@ -316,6 +325,247 @@ int compare_impl(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
     return write_impl(heat_path, &h, err, errlen);
 }
 
+// ---- filtered texture lookups ---------------------------------------------------------------
+//
+// Process-wide state, by nature: one TextureSystem (OIIO's shared one is not used, so that
+// nothing else in the process changes its settings) and the registry of in-memory images,
+// which the "prtmem" ImageInput looks names up in when the cache opens one. Both are created
+// on first use and live until the process ends (the TextureSystem is never destroyed: its
+// per-thread data may still be referenced by exiting render threads).
+
+struct MemPixels {
+    int width, height, channels;
+    std::vector<float> pix;
+};
+
+struct TexRegistry {
+    std::mutex lock;
+    std::unordered_map<std::string, std::shared_ptr<const MemPixels>> images;
+    std::atomic<unsigned long> next_id{0};
+};
+
+TexRegistry &registry()
+{
+    static TexRegistry *r = new TexRegistry;   // never destroyed (see above)
+    return *r;
+}
+
+std::shared_ptr<const MemPixels> find_pixels(const std::string &name)
+{
+    TexRegistry &r = registry();
+    std::lock_guard<std::mutex> g(r.lock);
+    auto it = r.images.find(name);
+    return it == r.images.end() ? nullptr : it->second;
+}
+
+// Serves one registered image, untiled and without MIP levels: the ImageCache tiles it and
+// (automip) computes the coarser levels itself. The cache serialises calls on one input.
+class MemInput final : public ImageInput {
+public:
+    const char *format_name() const override { return "prtmem"; }
+    bool open(const std::string &name, ImageSpec &newspec) override
+    {
+        px = find_pixels(name);
+        if (!px) {
+            errorf("no such in-memory image \"%s\"", name);
+            return false;
+        }
+        m_spec = ImageSpec(px->width, px->height, px->channels, TypeDesc::FLOAT);
+        m_spec.alpha_channel = -1;      // filter every channel alike (straight values)
+        m_spec.attribute("oiio:ColorSpace", "linear");
+        newspec = m_spec;
+        return true;
+    }
+    bool close() override
+    {
+        px.reset();
+        return true;
+    }
+    bool read_native_scanline(int subimage, int miplevel, int y, int z, void *data) override
+    {
+        if (!px || subimage != 0 || miplevel != 0 || z != 0 || y < 0 || y >= px->height)
+            return false;
+        const size_t row = (size_t)px->width * (size_t)px->channels;
+        memcpy(data, px->pix.data() + (size_t)y * row, row * sizeof(float));
+        return true;
+    }
+    bool read_native_scanlines(int subimage, int miplevel, int ybegin, int yend, int z,
+                               void *data) override
+    {
+        if (!px || subimage != 0 || miplevel != 0 || z != 0 || ybegin < 0 || yend > px->height ||
+            ybegin > yend)
+            return false;
+        const size_t row = (size_t)px->width * (size_t)px->channels;
+        memcpy(data, px->pix.data() + (size_t)ybegin * row,
+               (size_t)(yend - ybegin) * row * sizeof(float));
+        return true;
+    }
+
+private:
+    std::shared_ptr<const MemPixels> px;
+};
+
+ImageInput *make_mem_input() { return new MemInput; }
+
+TextureSystem *texsys()
+{
+    static std::once_flag once;
+    static TextureSystem *ts = nullptr;
+    std::call_once(once, [] {
+        ts = TextureSystem::create(false);
+        ts->attribute("automip", 1);            // MIP levels made on the fly from plain images
+        ts->attribute("autotile", 64);          // untiled images cached in 64x64 tiles
+        ts->attribute("accept_untiled", 1);
+        ts->attribute("accept_unmipped", 1);
+        ts->attribute("gray_to_rgb", 1);
+        ts->attribute("max_memory_MB", 256.0f);
+        ts->attribute("max_errors_per_file", 1);
+    });
+    return ts;
+}
+
+struct TexHandle {
+    std::string name;
+    ustring uname;
+    TextureSystem::TextureHandle *handle;
+};
+
+TextureOpt::Wrap wrap_mode(int wrap)
+{
+    switch (wrap) {
+    case IMG_WRAP_CLAMP: return TextureOpt::WrapClamp;
+    case IMG_WRAP_BLACK: return TextureOpt::WrapBlack;
+    default: return TextureOpt::WrapPeriodic;
+    }
+}
+
+void tex_opt(TextureOpt &opt, int wrap)
+{
+    opt.swrap = opt.twrap = wrap_mode(wrap);
+    opt.mipmode = TextureOpt::MipModeAniso;     // elliptical footprints (grazing floors)
+    opt.interpmode = TextureOpt::InterpBilinear;
+    opt.anisotropic = 16;
+    opt.fill = 0.0f;
+}
+
+TextureSystem::Perthread *thread_info(TextureSystem *ts)
+{
+    static thread_local TextureSystem::Perthread *pt = nullptr;
+    if (!pt)
+        pt = ts->get_perthread_info();
+    return pt;
+}
+
+void *texture_new_impl(const ImgBuf *img, char *err, size_t errlen)
+{
+    if (!img || !img->pix || img->width <= 0 || img->height <= 0 || img->channels < 1 ||
+        img->channels > 4) {
+        set_err(err, errlen, "cannot make a texture: empty or invalid image");
+        return nullptr;
+    }
+    auto px = std::make_shared<MemPixels>();
+    px->width = img->width;
+    px->height = img->height;
+    px->channels = img->channels;
+    px->pix.assign(img->pix,
+                   img->pix + (size_t)img->width * (size_t)img->height * (size_t)img->channels);
+    TexRegistry &r = registry();
+    std::unique_ptr<TexHandle> t(new TexHandle);
+    t->name = "prtmem:" + std::to_string(r.next_id.fetch_add(1)) + ".prtmem";
+    t->uname = ustring(t->name);
+    {
+        std::lock_guard<std::mutex> g(r.lock);
+        r.images[t->name] = px;
+    }
+    TextureSystem *ts = texsys();
+    ImageCache *ic = ts->imagecache();
+    if (!ic || !ic->add_file(t->uname, make_mem_input) ||
+        !(t->handle = ts->get_texture_handle(t->uname))) {
+        std::string e = first_line(ts->geterror());
+        set_err(err, errlen, "cannot make a texture: %s", e.empty() ? "texture system error" : e.c_str());
+        std::lock_guard<std::mutex> g(r.lock);
+        r.images.erase(t->name);
+        return nullptr;
+    }
+    return t.release();
+}
+
+// OpenImageIO's anisotropic filter spreads wider along the major axis than the derivatives say
+// once the footprint is elongated (measured with a step edge, as the standard deviation of the
+// filter turned into a box width: x0.9 at a ratio of 2, x1.35 at 4, x1.6 at 8, x1.7 at 16;
+// across, and for round footprints, it is x1.0). prt's footprints are one pixel, a box, so the
+// major axis is shortened to the ratio that OIIO turns into the wanted one (table below,
+// linear in between; beyond 28 OIIO's cap of 16 probes takes over).
+void correct_aniso(float &dsdx, float &dtdx, float &dsdy, float &dtdy)
+{
+    static const float want[] = {1.0f, 2.0f, 4.0f, 8.0f, 16.0f, 28.0f};
+    static const float give[] = {1.0f, 2.05f, 3.2f, 5.3f, 9.6f, 16.0f};
+    const float la = std::sqrt(dsdx * dsdx + dtdx * dtdx), lb = std::sqrt(dsdy * dsdy + dtdy * dtdy);
+    const float lmin = std::min(la, lb), lmax = std::max(la, lb);
+    if (!(lmin > 0.0f) || lmax <= 2.0f * lmin)
+        return;
+    const float r = lmax / lmin;
+    float g = r * give[5] / want[5];
+    for (int i = 1; i < 6; i++)
+        if (r <= want[i]) {
+            const float f = (r - want[i - 1]) / (want[i] - want[i - 1]);
+            g = give[i - 1] + f * (give[i] - give[i - 1]);
+            break;
+        }
+    const float k = g / r;
+    if (la > lb) {
+        dsdx *= k;
+        dtdx *= k;
+    } else {
+        dsdy *= k;
+        dtdy *= k;
+    }
+}
+
+int texture_impl(void *vt, int wrap, float s, float t, float dsdx, float dtdx, float dsdy,
+                 float dtdy, int nchannels, float *out)
+{
+    TexHandle *h = (TexHandle *)vt;
+    correct_aniso(dsdx, dtdx, dsdy, dtdy);
+    TextureSystem *ts = texsys();
+    TextureOpt opt;
+    tex_opt(opt, wrap);
+    if (ts->texture(h->handle, thread_info(ts), opt, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out))
+        return 0;
+    ts->geterror();     // drop the message: a render would repeat it for every pixel
+    for (int c = 0; c < nchannels; c++)
+        out[c] = 0.0f;
+    return -1;
+}
+
+int texture_file_impl(const char *path, int wrap, float s, float t, float dsdx, float dtdx,
+                      float dsdy, float dtdy, int nchannels, float *out, char *err, size_t errlen)
+{
+    TextureSystem *ts = texsys();
+    TextureOpt opt;
+    tex_opt(opt, wrap);
+    correct_aniso(dsdx, dtdx, dsdy, dtdy);
+    if (ts->texture(ustring(path), opt, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out))
+        return 0;
+    std::string e = first_line(ts->geterror());
+    set_err(err, errlen, "cannot read '%s': %s", path, e.empty() ? "texture lookup failed" : e.c_str());
+    for (int c = 0; c < nchannels; c++)
+        out[c] = 0.0f;
+    return -1;
+}
+
+void texture_free_impl(void *vt)
+{
+    TexHandle *h = (TexHandle *)vt;
+    {
+        TexRegistry &r = registry();
+        std::lock_guard<std::mutex> g(r.lock);
+        r.images.erase(h->name);
+    }
+    texsys()->invalidate(h->uname, true);
+    delete h;
+}
+
 } // namespace
 
 // ---- the module's entry points (looked up by render/img_load.c) ------------------------------
@@ -362,4 +612,58 @@ prt_oiio_compare(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
         set_err(err, errlen, "cannot compare: unexpected error");
     }
     return -1;
+}
+
+// Added by H19: filtered lookups (img_texture_new, img_texture, img_texture_file, img_texture_free).
+extern "C" __attribute__((visibility("default"))) void *prt_oiio_texture_new(const ImgBuf *img,
+                                                                           char *err,
+                                                                           size_t errlen)
+{
+    try {
+        return texture_new_impl(img, err, errlen);
+    } catch (const std::exception &e) {
+        set_err(err, errlen, "cannot make a texture: %s", e.what());
+    } catch (...) {
+        set_err(err, errlen, "cannot make a texture: unexpected error");
+    }
+    return nullptr;
+}
+
+extern "C" __attribute__((visibility("default"))) int
+prt_oiio_texture(void *tex, int wrap, float s, float t, float dsdx, float dtdx, float dsdy,
+                 float dtdy, int nchannels, float *out)
+{
+    try {
+        return texture_impl(tex, wrap, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out);
+    } catch (...) {
+        for (int c = 0; c < nchannels; c++)
+            out[c] = 0.0f;
+    }
+    return -1;
+}
+
+extern "C" __attribute__((visibility("default"))) int
+prt_oiio_texture_file(const char *path, int wrap, float s, float t, float dsdx, float dtdx,
+                      float dsdy, float dtdy, int nchannels, float *out, char *err, size_t errlen)
+{
+    try {
+        return texture_file_impl(path, wrap, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out, err,
+                                 errlen);
+    } catch (const std::exception &e) {
+        set_err(err, errlen, "cannot read '%s': %s", path, e.what());
+    } catch (...) {
+        set_err(err, errlen, "cannot read '%s': unexpected error", path);
+    }
+    for (int c = 0; c < nchannels; c++)
+        out[c] = 0.0f;
+    return -1;
+}
+
+extern "C" __attribute__((visibility("default"))) void prt_oiio_texture_free(void *tex)
+{
+    try {
+        if (tex)
+            texture_free_impl(tex);
+    } catch (...) {
+    }
 }

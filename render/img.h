@@ -47,6 +47,42 @@ void img_preload(void);
  * loader thread is still running the libraries' constructors is not safe. */
 void img_preload_wait(void);
 
+/* Added by H19: filtered texture lookups by OpenImageIO's TextureSystem, for the opt-in
+ * `--texture-filter=mipmap` (docs/FILTERING.md). One TextureSystem per process, created on
+ * first use, shared by all threads (every function below is thread-safe); MIP levels are made
+ * on the fly from the base image (OIIO's "automip"), tiles cached (at most 256 MB).
+ *
+ * Coordinates are OpenImageIO's: s runs left to right, t top to bottom, one image per unit.
+ * For POV-Ray's image coordinates (u to the right, v up, <0,0> the bottom-left corner):
+ * s = u, t = 1 - v, and each t derivative is minus the v derivative.
+ * dsdx, dtdx, dsdy, dtdy: how far s and t move across the pixel's footprint, along its two
+ * axes (any two vectors spanning the footprint ellipse; see render/texfilter.h). All zero
+ * gives a plain bilinear lookup of the finest level. */
+typedef struct ImgTexture ImgTexture;   /* opaque; made by img_texture_new */
+
+enum {
+    IMG_WRAP_PERIODIC = 0,  /* tiled maps: the image repeats */
+    IMG_WRAP_CLAMP = 1,     /* `once` maps: the edge pixels continue */
+    IMG_WRAP_BLACK = 2      /* zero outside [0,1] */
+};
+
+/* Makes img (1 to 4 channels of linear-light floats, top row first: decode gamma BEFORE, so
+ * that the filter averages light, not encoded values) available for filtered lookups. The
+ * pixels are copied; img may be freed afterwards. Loads the image module when it is not
+ * loaded yet. Returns NULL with a message in err on failure. */
+ImgTexture *img_texture_new(const ImgBuf *img, char *err, size_t errlen);
+/* Filtered lookup: writes nchannels floats (1..4) to out; channels beyond the image's get 0,
+ * a one-channel image gives the same value in the first three. wrap is an IMG_WRAP_* value for
+ * both s and t. Returns 0, or -1 (out zeroed) when tex is NULL or the lookup failed. */
+int img_texture(const ImgTexture *tex, int wrap, float s, float t, float dsdx, float dtdx,
+                float dsdy, float dtdy, int nchannels, float *out);
+/* The same on an image file read by the TextureSystem itself (values as stored, no gamma
+ * decoding: right for linear files such as exr and hdr, and for data maps). */
+int img_texture_file(const char *path, int wrap, float s, float t, float dsdx, float dtdx,
+                     float dsdy, float dtdy, int nchannels, float *out, char *err, size_t errlen);
+/* Forgets tex (its cached tiles are dropped). NULL is allowed. */
+void img_texture_free(ImgTexture *tex);
+
 #ifdef __cplusplus
 }
 #endif

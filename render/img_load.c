@@ -1,4 +1,4 @@
-/* img_load.c — img.h for libprt.a: loads the OpenImageIO module prt-oiio.so (render/img.cpp) and forwards to it. */
+/* img_load.c — img.h for libprt.a: loads the OpenImageIO module prt-oiio.so (render/img.cpp) and forwards to it (images and filtered texture lookups). */
 /*
  * prt does not link OpenImageIO: Debian's libOpenImageIO pulls in ~260 shared libraries whose
  * loading costs 0.5-2 s, while a small render takes milliseconds. Every image is still read,
@@ -34,6 +34,12 @@ typedef int (*ImgWriteFn)(const char *, const ImgBuf *, char *, size_t);
 typedef int (*ImgReadFn)(const char *, ImgBuf *, char *, size_t);
 typedef int (*ImgCompareFn)(const ImgBuf *, const ImgBuf *, double, ImgDiff *, const char *,
                             char *, size_t);
+/* filtered lookups (H19); optional: a module without them still reads and writes images */
+typedef void *(*ImgTexNewFn)(const ImgBuf *, char *, size_t);
+typedef int (*ImgTexFn)(void *, int, float, float, float, float, float, float, int, float *);
+typedef int (*ImgTexFileFn)(const char *, int, float, float, float, float, float, float, int,
+                            float *, char *, size_t);
+typedef void (*ImgTexFreeFn)(void *);
 
 enum { IMG_IDLE, IMG_LOADING, IMG_LOADED };
 
@@ -41,8 +47,20 @@ typedef struct ImgModule {
     ImgWriteFn write;       /* all three set, or all NULL with error[] saying why */
     ImgReadFn read;
     ImgCompareFn compare;
+    ImgTexNewFn tex_new;    /* these four all set or all NULL (an older module) */
+    ImgTexFn tex;
+    ImgTexFileFn tex_file;
+    ImgTexFreeFn tex_free;
     char error[1200];
 } ImgModule;
+
+/* What img_texture_new hands out: the module's handle with the lookup function beside it, so
+ * that a lookup (millions per render) needs no lock: holding a texture proves that the
+ * module is loaded. */
+struct ImgTexture {
+    void *mod;
+    ImgTexFn lookup;
+};
 
 static pthread_mutex_t img_lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_cond_t img_loaded = PTHREAD_COND_INITIALIZER;
@@ -110,8 +128,19 @@ static void load_module(ImgModule *m)
         m->write = (ImgWriteFn)dlsym(h, "prt_oiio_write");
         m->read = m->write ? (ImgReadFn)dlsym(h, "prt_oiio_read") : NULL;
         m->compare = m->read ? (ImgCompareFn)dlsym(h, "prt_oiio_compare") : NULL;
-        if (m->compare)
+        if (m->compare) {
+            m->tex_new = (ImgTexNewFn)dlsym(h, "prt_oiio_texture_new");
+            m->tex = (ImgTexFn)dlsym(h, "prt_oiio_texture");
+            m->tex_file = (ImgTexFileFn)dlsym(h, "prt_oiio_texture_file");
+            m->tex_free = (ImgTexFreeFn)dlsym(h, "prt_oiio_texture_free");
+            if (!m->tex_new || !m->tex || !m->tex_file || !m->tex_free) {
+                m->tex_new = NULL;
+                m->tex = NULL;
+                m->tex_file = NULL;
+                m->tex_free = NULL;
+            }
             return;
+        }
         const char *e = dlerror();     /* about the first entry point that is missing */
         snprintf(why, sizeof why, "%s", e ? e : "not a prt image module");
         m->write = NULL;
@@ -217,6 +246,67 @@ int img_compare(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
 {
     const ImgModule *m = module(err, errlen);
     return m ? m->compare(a, b, thresh, out, heat_path, err, errlen) : -1;
+}
+
+static const char no_texture_fns[] =
+    "cannot make a texture: the image module " IMG_MODULE " has no texture functions (rebuild it)";
+
+ImgTexture *img_texture_new(const ImgBuf *img, char *err, size_t errlen)
+{
+    const ImgModule *m = module(err, errlen);
+    if (!m)
+        return NULL;
+    if (!m->tex_new) {
+        set_err(err, errlen, no_texture_fns);
+        return NULL;
+    }
+    ImgTexture *t = malloc(sizeof *t);
+    if (!t) {
+        set_err(err, errlen, "cannot make a texture: out of memory");
+        return NULL;
+    }
+    t->mod = m->tex_new(img, err, errlen);
+    if (!t->mod) {
+        free(t);
+        return NULL;
+    }
+    t->lookup = m->tex;
+    return t;
+}
+
+int img_texture(const ImgTexture *tex, int wrap, float s, float t, float dsdx, float dtdx,
+                float dsdy, float dtdy, int nchannels, float *out)
+{
+    if (!tex) {
+        for (int c = 0; c < nchannels; c++)
+            out[c] = 0.0f;
+        return -1;
+    }
+    return tex->lookup(tex->mod, wrap, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out);
+}
+
+int img_texture_file(const char *path, int wrap, float s, float t, float dsdx, float dtdx,
+                     float dsdy, float dtdy, int nchannels, float *out, char *err, size_t errlen)
+{
+    const ImgModule *m = module(err, errlen);
+    if (m && !m->tex_file)
+        set_err(err, errlen, no_texture_fns);
+    if (!m || !m->tex_file) {
+        for (int c = 0; c < nchannels; c++)
+            out[c] = 0.0f;
+        return -1;
+    }
+    return m->tex_file(path, wrap, s, t, dsdx, dtdx, dsdy, dtdy, nchannels, out, err, errlen);
+}
+
+void img_texture_free(ImgTexture *tex)
+{
+    if (!tex)
+        return;
+    const ImgModule *m = module(NULL, 0);   /* loaded: tex came from it */
+    if (m && m->tex_free)
+        m->tex_free(tex->mod);
+    free(tex);
 }
 
 /* Pixels are malloc()ed (by the module, with the same C library): no need for the module. */

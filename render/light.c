@@ -1,5 +1,6 @@
 /* light.c — light sources: point, spot, parallel, distance fade, and shadow rays through transparent objects. */
 #include "render/trace.h"
+#include "render/raytree.h"
 #include "render/tolerance.h"
 
 /* POV-Ray's spotlight edge: 0 below low, 1 from high on, a smooth cubic in between. */
@@ -88,20 +89,34 @@ bool rt_object_opaque(const RgObject *o)
 RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, double dist, RtRGB col)
 {
     const RtCtx *c = t->c;
-    (void)l;
-    if (t->level > c->max_level)
+    if (t->rec)
+        rt_rec_shadow_begin(t->rec, (int)(l - c->scene->lights), p, dir, dist, col, t->level);
+    if (t->level > c->max_level) {
+        if (t->rec)
+            rt_rec_shadow_end(t->rec, RT_END_MAX_LEVEL, NULL, 0.0, rgb1(0));
         return rgb1(0);
+    }
     t->shadow_rays++;
     RtRay r = {p, dir};
     double depth = dist;
     if (c->all_opaque) {
         /* the loop below would stop at the nearest hit, which is opaque: any hit will do */
         if (depth - RT_SHADOW_TOL > RT_SHADOW_TOL &&
-            rt_occluded(c->accel, &r, RT_SHADOW_TOL, depth - RT_SHADOW_TOL, RT_RAY_SHADOW))
+            rt_occluded(c->accel, &r, RT_SHADOW_TOL, depth - RT_SHADOW_TOL, RT_RAY_SHADOW)) {
+            if (t->rec) {
+                /* the ray tree names the nearest blocker (the render needs none) */
+                RtHit h;
+                bool f = rt_intersect(c->accel, &r, RT_SHADOW_TOL, depth - RT_SHADOW_TOL, RT_RAY_SHADOW, &h);
+                rt_rec_shadow_end(t->rec, RT_END_BLOCKED, f ? h.obj : NULL, f ? h.t : 0.0, rgb1(0));
+            }
             return rgb1(0);
+        }
+        if (t->rec)
+            rt_rec_shadow_end(t->rec, RT_END_LIGHT_CLEAR, NULL, 0.0, col);
         return col;
     }
     RtInteriors ins = eye->ins;
+    int filtered = 0;
     for (;;) {
         RtHit h;
         if (!(depth - RT_SHADOW_TOL > RT_SHADOW_TOL))
@@ -109,8 +124,11 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
         if (!rt_intersect(c->accel, &r, RT_SHADOW_TOL, depth - RT_SHADOW_TOL, RT_RAY_SHADOW, &h))
             break;
         const RgObject *o = h.obj;
-        if (rt_object_opaque(o))
+        if (rt_object_opaque(o)) {
+            if (t->rec)
+                rt_rec_shadow_end(t->rec, RT_END_BLOCKED, o, dist - depth + h.t, rgb1(0));
             return rgb1(0);
+        }
         V3 rawn = h.n;
         double nd = v3_dot(rawn, dir);
         if (nd > 0.0)
@@ -121,17 +139,28 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
             const RgInterior *in;
             rt_interiors_for(o, &id, &in);
             RtRGB filt = rt_shadow_texture(tex, in, id, &ins, h.p, rawn, dir, h.t);
-            if (rgb_avg_abs(filt) < c->adc_bailout)
+            if (t->rec)
+                rt_rec_shadow_filter(t->rec, o, dist - depth + h.t, filt);
+            filtered = 1;
+            if (rgb_avg_abs(filt) < c->adc_bailout) {
+                if (t->rec)
+                    rt_rec_shadow_end(t->rec, RT_END_BLOCKED, NULL, 0.0, rgb1(0));
                 return rgb1(0);
+            }
             col = rgb_mul(col, filt);
             /* entering or leaving this object's interior */
             if (ins.n == 0 || !rt_interiors_remove(&ins, id))
                 rt_interiors_push(&ins, id, in);
         }
-        if (rgb_near_zero(col, RT_EPS))
+        if (rgb_near_zero(col, RT_EPS)) {
+            if (t->rec)
+                rt_rec_shadow_end(t->rec, RT_END_BLOCKED, NULL, 0.0, rgb1(0));
             return rgb1(0);
+        }
         depth -= h.t;
         r.o = h.p;
     }
+    if (t->rec)
+        rt_rec_shadow_end(t->rec, filtered ? RT_END_LIGHT_FILTERED : RT_END_LIGHT_CLEAR, NULL, 0.0, col);
     return col;
 }

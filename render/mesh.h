@@ -34,6 +34,10 @@ typedef struct RtMesh {
     int has_inside;
     const struct RtMesh *whole; /* for inside tests: the complete mesh when this one holds a
                                  * subset of its faces (one texture group), else NULL */
+    /* added 2026-12-14 (uv_mapping): uv coordinates, kept only when the scene gives them */
+    const double (*uv)[2];     /* NULL: every uv is <0, 0> (POV-Ray's default) */
+    uint32_t nuv;
+    uint32_t (*fuv)[3];        /* uv indices per face (BVH leaf order); NULL with uv != NULL: f */
 } RtMesh;
 
 /* Sorts m->f/m->fn into BVH order and builds m->nodes (binned SAH, O(n log n)). Degenerate
@@ -58,6 +62,16 @@ int rt_mesh_locate(const RtMesh *m, V3 p, double w[3]);
 /* Normal of face `face` at p (object space): the geometric one for flat faces, else the
  * vertex normals interpolated barycentrically (not unit). */
 V3 rt_mesh_normal(const RtMesh *m, uint32_t face, V3 p);
+
+typedef struct RgObject RgObject;
+
+/* uv coordinates of a hit on an RG_MESH object for uv_mapping (added 2026-12-14): sub = the
+ * face index the hit reports (RtHit.sub), local_p = the hit point in the object's own space.
+ * The face's three uv vectors are interpolated barycentrically, as POV-Ray 3.7 does; a mesh
+ * without uv_vectors has uv <0, 0> everywhere. Returns false for other kinds (standalone
+ * triangle/smooth_triangle take no uv_vectors in POV-Ray: their uv is POV's default, the
+ * world-space hit point's x and y) and for an invalid sub. */
+bool rt_mesh_uv(const RgObject *o, int sub, V3 local_p, double *u, double *v);
 
 /* Standalone triangle / smooth_triangle (double precision, POV's Compute_Triangle). */
 typedef struct RtTri {

@@ -898,8 +898,8 @@ static double pt_raw(const RtPattern *p, V3 pt, const RtPatCtx *ctx)
     case RT_PAT_SLOPE: return pt_slope(p, pt, ctx);
     case RT_PAT_AOI: return pt_aoi(ctx);
     case RT_PAT_IMAGE: return p->image ? rt_image_map_value(p->image, pt, ctx) : 0.0;
-    case RT_PAT_TILING:     /* render/pat_tiling.c (to come) */
-    case RT_PAT_DENSITY:    /* render/pat_density.c (to come) */
+    case RT_PAT_TILING: return rt_tiling_value(p->tiling_type, pt);
+    case RT_PAT_DENSITY: return rt_density_value((const RtDensityFile *)p->extra, p->interpolate, pt);
     case RT_PAT_PLAIN:
     case RT_PAT_AVERAGE:
     case RT_PAT_FACETS:
@@ -930,9 +930,21 @@ double rt_pattern_wave(const RtPattern *p, double v)
 
 double rt_pattern_eval(const RtPattern *p, V3 point) { return rt_pattern_eval_ctx(p, point, NULL); }
 
+/* uv_mapping: the pattern point is <u, v, 0> of the hit (POV's UV_MAP_PATTERN; objects
+ * without uv coordinates give <0, 0, 0>); without a hit (shadow rays, sky) the 3-D point. */
+static V3 pt_uv_point(const RtPattern *p, V3 point, const RtPatCtx *ctx)
+{
+    if (!p->uv_mapping || !ctx || !ctx->hit)
+        return point;
+    double u = 0.0, v = 0.0;
+    if (!rt_hit_uv(ctx->hit, &u, &v))
+        u = v = 0.0;
+    return v3(u, v, 0.0);
+}
+
 double rt_pattern_eval_ctx(const RtPattern *p, V3 point, const RtPatCtx *ctx)
 {
-    V3 q = rt_pattern_warp(p, point);
+    V3 q = rt_pattern_warp(p, pt_uv_point(p, point, ctx));
     double v = pt_raw(p, q, ctx);
     if (rt_pattern_discrete_count(p->kind) > 0 || p->kind == RT_PAT_PLAIN || p->kind == RT_PAT_AVERAGE)
         return v;
@@ -958,6 +970,10 @@ RgColor rt_pigment_color_ctx(const RgPigment *pig, V3 world_point, const RtPatCt
     }
     if (pig->kind == RG_PIG_PATTERN)
         return pt_pattern_color(pig, world_point, ctx);
+    if (pig->kind == RG_PIG_IMAGE && pig->pattern) {
+        V3 q = pig->xf ? xf_inv_point(pig->xf, world_point) : world_point;
+        return rt_image_map_color((const RtImageMap *)pig->pattern, q, ctx);
+    }
     return pig->color;
 }
 
@@ -977,6 +993,8 @@ static RgColor pt_pattern_color(const RgPigment *pig, V3 world_point, const RtPa
     RgColor black = { 0, 0, 0, 0, 0 };
     if (!pp)
         return pig->color;
+    /* uv_mapping wrapper (one sub-pigment, evaluated at <u, v, 0>) */
+    world_point = pt_uv_point(&pp->pat, world_point, ctx);
     if (pp->pat.kind == RT_PAT_AVERAGE) {
         RgColor sum = black;
         double wsum = 0.0;
@@ -1217,6 +1235,10 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
     const RtNormalPattern *np = (const RtNormalPattern *)nrm->pattern;
     const RtPattern *p = &np->pat;
 
+    if (p->uv_mapping && np->nsub > 0)          /* uv_mapping: the entry at <u, v, 0> */
+        return v3_norm(pt_perturb(np->sub[0], pt_uv_point(p, ep, ctx), n, ctx, depth + 1));
+    if (p->kind == RT_PAT_IMAGE && np->bump_map)  /* bump_map (render/image_map.c) */
+        return rt_bump_map_perturb(nrm, ep, n, ctx);
     if (np->nsub > 0 && p->kind != RT_PAT_AVERAGE) {        /* normal_map */
         V3 tp = pt_normal_point(nrm, np, ep);
         double v = rt_pattern_eval_ctx(p, tp, ctx);

@@ -140,6 +140,8 @@ typedef struct RtPattern {
     const void *image;      /* RT_PAT_IMAGE: an RtImageMap */
     int tiling_type;        /* RT_PAT_TILING: 1..27 */
     const void *extra;      /* RT_PAT_DENSITY and later kinds: their data */
+    /* added by H20 */
+    int interpolate;        /* RT_PAT_DENSITY: `interpolate N` (0 none, 1 trilinear, 2 tricubic) */
 } RtPattern;
 
 /* What some patterns need besides the point: the (perturbed, unit, world-space) surface
@@ -175,6 +177,24 @@ int rt_pattern_discrete_count(RtPatKind kind);
  * centre + radius + uncertainty. Returns a bit mask (1 x, 2 y, 4 z) of the axes whose repeat
  * vector was increased (POV warns "Black Hole repeat vector X too small ; increased to %g"). */
 int rt_warp_black_hole_fixup(RtWarp *w);
+
+/* tiling N (render/pat_tiling.c): the value of tiling pattern `type` at pattern-space point p
+ * (the x-z plane); rt_tiling_supported says which types are implemented (1..24). */
+double rt_tiling_value(int type, V3 p);
+int rt_tiling_supported(int type);
+
+/* density_file df3 (render/pat_density.c): the voxels normalised to [0, 1]. */
+typedef struct RtDensityFile {
+    int nx, ny, nz;         /* grid size */
+    int bytes;              /* 1, 2 or 4 bytes per voxel in the file */
+    const double *v;        /* nx*ny*nz values, x fastest */
+} RtDensityFile;
+/* Reads a df3 file into *out with memory from alloc(actx, n); returns NULL or an error text. */
+const char *rt_density_load(const char *path, void *(*alloc)(void *, size_t), void *actx,
+                            RtDensityFile *out);
+/* The value at pattern-space point p (0 outside the unit cube); interpolate 0 nearest voxel,
+ * 1 trilinear, 2 tricubic (POV-Ray takes it modulo 10). */
+double rt_density_value(const RtDensityFile *d, int interpolate, V3 p);
 
 /* Apply the warp list to a pattern-space point (POV's Warp_EPoint). */
 V3 rt_pattern_warp(const RtPattern *p, V3 point);
@@ -235,6 +255,12 @@ typedef struct RtNormalPattern {
     double facets_size;                 /* facets: size 0.1 */
     double facets_coords;               /* facets: coords F (0: off) */
     double facets_metric;               /* facets: metric 2 */
+    /* added for the second textures session (H20) */
+    int bump_map;                       /* pat.kind RT_PAT_IMAGE from bump_map {} (not image_pattern):
+                                           rt_normal_perturb calls rt_bump_map_perturb */
+    double bump_size;                   /* bump_map's bump_size: the builder passes the normal's
+                                           amount in and stores what bld_bump_map leaves here
+                                           back into RgNormal.amount */
 } RtNormalPattern;
 
 void rt_normal_pattern_init(RtNormalPattern *np, RtPatKind kind);

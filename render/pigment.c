@@ -14,6 +14,7 @@ bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out)
         *out = pg->color;
         return true;
     case RG_PIG_PATTERN:
+    case RG_PIG_IMAGE:
         if (!pg->pattern) {
             *out = pg->color;
             return true;
@@ -29,7 +30,7 @@ bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out)
             pc.footprint = ctx->footprint;
             *out = rt_pigment_color_ctx(pg, p, &pc);
         } else
-            *out = rt_pigment_pattern_color(pg, p);
+            *out = rt_pigment_color_ctx(pg, p, NULL);
         return true;
     default:
         *out = pg->color;
@@ -48,6 +49,8 @@ static bool may_transmit(const RgPigment *pg, int depth)
         return false;
     if (pg->kind == RG_PIG_SOLID || !pg->pattern)
         return color_transmits(pg->color);
+    if (pg->kind == RG_PIG_IMAGE)
+        return true;        /* image maps: alpha, filter/transmit all or per index */
     if (depth > 32)
         return true;
     const RtPigmentPattern *pp = pg->pattern;

@@ -1,5 +1,6 @@
 /* shade.c — POV-Ray 3.7's finish model: layers, ambient/emission, diffuse, phong, specular, metallic, reflection, refraction. */
 #include "render/trace.h"
+#include "render/raytree.h"
 #include "render/pattern.h"
 #include "render/tolerance.h"
 #include "render/noise.h"
@@ -121,13 +122,15 @@ typedef struct LightSlot {
     RtRGB col;          /* attenuated colour; after shadow_done, what reaches the point */
 } LightSlot;
 
-static void diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, double att, bool back,
-                        RtThread *t, RtRGB *acc)
+/* The three light terms add to *acc and return their intensity (what multiplies the light and
+ * pigment colours), diffuse -1 when it does not apply. */
+static double diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, double att, bool back,
+                          RtThread *t, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
     double k = (back ? f->diffuse_back : f->diffuse) * fd->diffuse_adj;
     if (k <= 0.0)
-        return;
+        return -1.0;
     double ca = v3_dot(n, ldir);
     double in = f->brilliance != 1.0 ? pow(fabs(ca), f->brilliance) : fabs(ca);
     in *= k * att;
@@ -136,41 +139,62 @@ static void diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, doubl
         in -= (double)(t->rng >> 11) * (1.0 / 9007199254740992.0) * f->crand;
     }
     *acc = rgb_add(*acc, rgb_scale(rgb_mul(pig, lc), in));
+    return in;
 }
 
-static void phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+static double phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
     V3 refl = v3_madd(eye, n, -2.0 * v3_dot(eye, n));
     double ca = v3_dot(refl, ldir);
     if (!(ca > 0.0))
-        return;
+        return 0.0;
     if (!(f->phong_size < 60 || ca > 0.0008))
-        return;
+        return 0.0;
     double in = fd->phong * pow_fast(ca, f->phong_size);
     RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(n, ldir));
     *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
+    return in;
 }
 
-static void specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+static double specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
     V3 h = v3_scale(v3_add(reye, ldir), 0.5);
     double hl = v3_len(h);
     if (!(hl > 0.0))
-        return;
+        return 0.0;
     double ca = v3_dot(h, n) / hl;
     if (!(ca > 0.0))
-        return;
+        return 0.0;
     double in = fd->spec * pow_fast(ca, fd->rough_exp);
     RtRGB cs = metallic(rgb1(1.0), f->metallic, pig, v3_dot(h, ldir) / hl);
     *acc = rgb_add(*acc, rgb_scale(rgb_mul(lc, cs), in));
+    return in;
+}
+
+/* The ray tree's entries for one light on one layer: each term's share of `one` (the light's
+ * diffuse, phong and specular sum, d and p the running sums after the first two), as it
+ * reaches the ray's colour (iridescence and the filter of the layers above applied). */
+static void record_light(RtThread *t, const RgFinish *f, int layer, int light, RtRGB fil, V3 ldir,
+                         V3 eye, V3 n, V3 p, double wd, double wp, double ws, RtRGB d, RtRGB ph,
+                         RtRGB all)
+{
+    RtRGB k = fil;
+    if (f->irid_amount > 0.0)
+        k = rgb_mul(k, irid(t->c, f, ldir, eye, n, p, rgb1(1.0)));
+    if (wd >= 0.0)
+        rt_rec_term(t->rec, RT_T_DIFFUSE, layer, light, rgb1(wd), rgb_mul(d, k));
+    if (wp >= 0.0)
+        rt_rec_term(t->rec, RT_T_PHONG, layer, light, rgb1(wp), rgb_mul(rgb_sub(ph, d), k));
+    if (ws >= 0.0)
+        rt_rec_term(t->rec, RT_T_SPECULAR, layer, light, rgb1(ws), rgb_mul(rgb_sub(all, ph), k));
 }
 
 /* ComputeDiffuseLight: every light on one layer; light rays and shadow tests are shared by the
  * layers of one hit through slots. */
 static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const Fin *fd, V3 n,
-                             RtRGB pig, double att, LightSlot *slots)
+                             RtRGB pig, double att, LightSlot *slots, int layer, RtRGB fil)
 {
     const RtCtx *c = t->c;
     const RgScene *s = c->scene;
@@ -185,38 +209,74 @@ static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const F
             sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
             sl->ray_done = 1;
         }
-        if (rgb_near_zero(sl->col, RT_EPS))
+        if (rgb_near_zero(sl->col, RT_EPS)) {
+            if (t->rec)
+                rt_rec_term(t->rec, RT_T_LIGHT_NONE, layer, i + 1, rgb1(0), rgb1(0));
             continue;
+        }
         bool back = false;
         if (!(hit->obj->flags & RG_DOUBLE_ILLUMINATE)) {
             if (v3_dot(n, sl->dir) < RT_EPS) {
                 if (f->diffuse_back != 0.0)
                     back = true;
-                else
+                else {
+                    if (t->rec)
+                        rt_rec_term(t->rec, RT_T_LIGHT_BEHIND, layer, i + 1, rgb1(0), rgb1(0));
                     continue;
+                }
             }
         }
         if (!sl->shadow_done) {
             if (c->want_shadows && !l->shadowless)
                 sl->col = rt_shadow(t, l, ray, hit->p, sl->dir, sl->dist, sl->col);
+            else if (t->rec)
+                rt_rec_term(t->rec, RT_T_SHADOWLESS, layer, i + 1, rgb1(0), rgb1(0));
             sl->shadow_done = 1;
         }
         RtRGB lc = sl->col;
         if (rgb_near_zero(lc, RT_EPS))
             continue;
         RtRGB one = rgb1(0);
-        diffuse_one(fd, sl->dir, n, lc, pig, att, back, t, &one);
+        double wd = diffuse_one(fd, sl->dir, n, lc, pig, att, back, t, &one), wp = -1.0, ws = -1.0;
+        RtRGB after_d = one, after_p = one;
         if (!l->shadowless && !back) {
             if (fd->phong > 0.0)
-                phong_one(fd, sl->dir, ray->r.d, n, lc, pig, &one);
+                wp = phong_one(fd, sl->dir, ray->r.d, n, lc, pig, &one);
+            after_p = one;
             if (fd->spec > 0.0)
-                specular_one(fd, sl->dir, v3_neg(ray->r.d), n, lc, pig, &one);
+                ws = specular_one(fd, sl->dir, v3_neg(ray->r.d), n, lc, pig, &one);
         }
+        if (t->rec)
+            record_light(t, f, layer, i + 1, fil, sl->dir, ray->r.d, n, hit->p, wd, wp, ws, after_d,
+                         after_p, one);
         if (f->irid_amount > 0.0)
             one = irid(c, f, sl->dir, ray->r.d, n, hit->p, one);
         acc = rgb_add(acc, one);
     }
     return acc;
+}
+
+/* ---- texture filtering ------------------------------------------------------------------------ */
+
+/* --texture-filter: the world-space width of the pixel's ray beam at a hit, the distance the ray
+ * has travelled from the camera (through reflections and refractions) times the angle one pixel
+ * subtends (|right| / width seen at |direction|); an orthographic camera's beam keeps the width
+ * of one pixel on its image plane. Not divided by the cosine of incidence: the filter gets the
+ * beam's width, the surface's slant is its business. */
+static double footprint(const RtCtx *c, const RtTRay *ray, double t)
+{
+    const RgCamera *cam = &c->scene->camera;
+    double pw = v3_len(cam->right) / (double)c->width;
+    if (cam->kind == RG_CAM_ORTHOGRAPHIC)
+        return pw;
+    double dl = v3_len(cam->direction);
+    return dl > 0.0 ? (ray->path + t) * pw / dl : 0.0;
+}
+
+/* The path length of a ray spawned at ipoint by ray (only when texture filtering needs it). */
+static double path_to(const RtThread *t, const RtTRay *ray, V3 ipoint)
+{
+    return t->c->opt->texture_filter ? ray->path + v3_len(v3_sub(ipoint, ray->r.o)) : 0.0;
 }
 
 /* ---- secondary rays --------------------------------------------------------------------------- */
@@ -235,6 +295,7 @@ void rt_reflect(RtThread *t, RtTRay *ray, const RgFinish *f, V3 ipoint, V3 n, V3
     }
     RtTRay nr = *ray;
     nr.r.o = ipoint;
+    nr.path = path_to(t, ray, ipoint);
     nr.r.d = v3_norm(nd);
     nr.kind = RT_KIND_REFLECT;
     nr.hist |= RT_HIST_REFLECTED;
@@ -254,6 +315,7 @@ static bool refract(RtThread *t, RtTRay *ray, const RgFinish *f, const void *id,
     nr.kind = RT_KIND_REFRACT;
     nr.hist |= RT_HIST_REFRACTED;
     nr.r.o = ipoint;
+    nr.path = path_to(t, ray, ipoint);
     double ior_here = in ? in->ior : 1.0;
     double ratio;
     RtInteriors *s = &nr.ins;
@@ -286,6 +348,8 @@ static bool refract(RtThread *t, RtTRay *ray, const RgFinish *f, const void *id,
         ln = v3_neg(n);
     double k = 1.0 + ratio * ratio * (cn * cn - 1.0);
     if (k < 0.0) {
+        if (t->rec)
+            rt_rec_next_is_tir(t->rec);
         rt_reflect(t, ray, f, ipoint, n, rawn, weight, &out->c);
         return true;
     }
@@ -333,12 +397,12 @@ typedef struct LayerRefl { double weight; RtRGB reflec; double reflex; const RgF
 
 /* texture_map / texture list: the one or two textures at p and their weights (POV's
  * Determine_Textures for a pattern texture). Returns how many. */
-static int tmap_pick(const RgTexture *tex, const RtHit *hit, V3 p, V3 n, V3 dir, const RgTexture **a,
-                     const RgTexture **b, double *wa, double *wb)
+static int tmap_pick(const RgTexture *tex, const RtHit *hit, V3 p, V3 n, V3 dir, double fp,
+                     const RgTexture **a, const RgTexture **b, double *wa, double *wb)
 {
     const RtTextureMap *m = tex->tmap;
     V3 q = m->xf ? xf_inv_point(m->xf, p) : p;
-    RtPatCtx pc = {1, n, p, 1, dir, hit, 0};
+    RtPatCtx pc = {1, n, p, 1, dir, hit, fp};
     double v = rt_pattern_eval_ctx(&m->pat, q, &pc);
     if (rt_pattern_discrete_count(m->pat.kind) > 0) {
         int i = (int)v;
@@ -363,11 +427,14 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
     if (tex && tex->tmap) {
         const RgTexture *ta, *tb;
         double wa = 1, wb = 0;
-        if (tmap_pick(tex, hit, hit->p, rawn, ray->r.d, &ta, &tb, &wa, &wb) == 1) {
+        double fp = t->c->opt->texture_filter ? footprint(t->c, ray, hit->t) : 0.0;
+        if (tmap_pick(tex, hit, hit->p, rawn, ray->r.d, fp, &ta, &tb, &wa, &wb) == 1) {
             rt_shade(t, ray, hit, ta, rawn, weight, out);
             return;
         }
         RtSample sa = {rgb1(0), 0}, sb = {rgb1(0), 0};
+        if (t->rec)
+            rt_rec_texmap(t->rec, wa, wb);
         rt_shade(t, ray, hit, ta, rawn, weight * wa, &sa);
         rt_shade(t, ray, hit, tb, rawn, weight * wb, &sb);
         out->c = rgb_add(out->c, rgb_add(rgb_scale(sa.c, wa), rgb_scale(sb.c, wb)));
@@ -392,12 +459,15 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
     bool one_found = false;
     V3 top_n = rawn;
     bool lit = c->scene->nlights > 0;
+    double fp = c->opt->texture_filter ? footprint(c, ray, hit->t) : 0.0;
+    if (t->rec && fp > 0.0)
+        rt_rec_footprint(t->rec, fp);
 
     for (const RgTexture *ly = tex; ly && trans > c->adc_bailout && nlayers < RT_MAX_LAYERS;
          ly = ly->next_layer) {
         V3 n = rawn;
         if (ly->normal && ly->normal->pattern) {     /* POV's Perturb_Normal, per layer */
-            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d, hit, 0};
+            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d, hit, fp};
             n = rt_normal_perturb(ly->normal, hit->p, rawn, &nctx);
         }
         if (nlayers == 0)
@@ -405,10 +475,12 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
         const RgFinish *f = ly->finish;
         double new_w = weight * trans;
         RgColor pc;
-        RtPigCtx pctx = {n, ray->r.d, hit, 0};
+        RtPigCtx pctx = {n, ray->r.d, hit, fp};
         bool found = rt_pigment(ly->pigment, hit->p, &pctx, &pc);
         one_found = one_found || found;
         RtRGB pig = rgb_of(pc);
+        if (t->rec)
+            rt_rec_pigment(t->rec, nlayers + 1, pc, n);
 
         LayerRefl *L = &lr[nlayers++];
         L->f = f;
@@ -420,11 +492,18 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
 
         double att = c->legacy ? 1.0 - (pc.f * rgb_max(pig) + pc.t) : 1.0 - pc.f - pc.t;
         RtRGB tmp = rgb_scale(rgb_mul(rgb_mul(pig, rgb_of(f->ambient)), c->ambient_light), att);
+        if (t->rec) {
+            rt_rec_term(t->rec, RT_T_AMBIENT, nlayers, 0,
+                        rgb_scale(rgb_mul(rgb_of(f->ambient), c->ambient_light), att), rgb_mul(tmp, fil));
+            if (!rgb_is_zero(rgb_of(f->emission)))
+                rt_rec_term(t->rec, RT_T_EMISSION, nlayers, 0, rgb_scale(rgb_of(f->emission), att),
+                            rgb_mul(rgb_scale(rgb_mul(pig, rgb_of(f->emission)), att), fil));
+        }
         tmp = rgb_add(tmp, rgb_scale(rgb_mul(pig, rgb_of(f->emission)), att));
         if (lit && (f->diffuse != 0.0 || f->diffuse_back != 0.0 || f->specular != 0.0 || f->phong != 0.0)) {
             Fin fd;
             fin_setup(&fd, f, c->legacy);
-            tmp = rgb_add(tmp, lights_on_layer(t, ray, hit, &fd, n, pig, att, slots));
+            tmp = rgb_add(tmp, lights_on_layer(t, ray, hit, &fd, n, pig, att, slots, nlayers, fil));
         }
         res = rgb_add(res, rgb_mul(tmp, fil));
 
@@ -455,6 +534,10 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
             res = rgb_add(res, rgb_mul(attc, rs.c));
             res_t = rgb_grey(attc) * rs.t;
         }
+        if (t->rec) {
+            RtRGB w = (tir || !one_found) ? attc : rgb_mul(attc, fil);
+            rt_rec_term(t->rec, tir ? RT_T_TIR : RT_T_TRANSMISSION, 0, 0, w, rgb_mul(w, rs.c));
+        }
     }
 
     if (c->want_reflection && !tir) {
@@ -468,6 +551,8 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
             if (lr[i].reflex != 1.0)
                 rc = rgb(pow(rc.r, lr[i].reflex), pow(rc.g, lr[i].reflex), pow(rc.b, lr[i].reflex));
             res = rgb_add(res, rgb_mul(lr[i].reflec, rc));
+            if (t->rec)
+                rt_rec_term(t->rec, RT_T_REFLECTION, i + 1, 0, lr[i].reflec, rgb_mul(lr[i].reflec, rc));
         }
     }
     out->c = rgb_add(out->c, res);
@@ -481,7 +566,7 @@ RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *
     if (tex && tex->tmap) {
         const RgTexture *ta, *tb;
         double wa = 1, wb = 0;
-        if (tmap_pick(tex, NULL, ipoint, rawn, dir, &ta, &tb, &wa, &wb) == 1)
+        if (tmap_pick(tex, NULL, ipoint, rawn, dir, 0.0, &ta, &tb, &wa, &wb) == 1)
             return rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth);
         return rgb_add(rgb_scale(rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth), wa),
                        rgb_scale(rt_shadow_texture(tb, in, in_id, ray_ins, ipoint, rawn, dir, depth), wb));

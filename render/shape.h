@@ -27,8 +27,10 @@ extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_
 /* NULL for CSG kinds. */
 const RtShapeOps *rt_shape_ops(RgKind k);
 
-/* One intersection as seen in some space: n is outward (after inverse flips), not unit. */
-typedef struct RtIsect { double t; V3 n; const RgObject *obj; } RtIsect;
+/* One intersection as seen in some space: n is outward (after inverse flips), not unit.
+ * sub (added 2026-12-14): the RtRoot.sub of the primitive obj that was hit (mesh triangle,
+ * box face, ...). */
+typedef struct RtIsect { double t; V3 n; const RgObject *obj; int sub; } RtIsect;
 
 /* Maps ray flags (RT_RAY_*) to the object flags (RG_NO_*) that make an object invisible. */
 unsigned rt_skip_mask(unsigned ray_flags);

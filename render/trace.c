@@ -1,5 +1,6 @@
 /* trace.c — the recursive ray: trace levels, adc_bailout, nearest hit, texture choice, background, interiors. */
 #include "render/trace.h"
+#include "render/raytree.h"
 #include "render/tolerance.h"
 
 /* ---- interiors a ray is in ------------------------------------------------------------------- */
@@ -132,6 +133,11 @@ static void texture_colour(RtThread *t, RtTRay *ray, const RtHit *h, double weig
     if (nd > 0.0)
         rawn = v3_neg(rawn);
     const RgTexture *tex = (nd > 0.0 && o->interior_tex) ? o->interior_tex : o->tex;
+    if (t->rec) {
+        rt_rec_hit(t->rec, h, rawn, nd > 0.0, nd > 0.0 && o->interior_tex);
+        if (!tex)
+            rt_rec_term(t->rec, RT_T_NO_TEXTURE, 0, 0, rgb1(0), rgb1(0));
+    }
     if (!tex)
         return;
     rt_shade(t, ray, h, tex, rawn, weight, out);
@@ -142,8 +148,13 @@ double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtS
     const RtCtx *c = t->c;
     out->c = rgb1(0);
     out->t = 0.0;
-    if (t->level >= c->max_level || weight < c->adc_bailout)
+    if (t->rec)
+        rt_rec_ray_begin(t->rec, ray, weight, continued ? t->level : t->level + 1, continued);
+    if (t->level >= c->max_level || weight < c->adc_bailout) {
+        if (t->rec)
+            rt_rec_ray_cut(t->rec, t->level >= c->max_level ? RT_END_MAX_LEVEL : RT_END_ADC);
         return HUGE_VAL;
+    }
     unsigned flags = (ray->hist & RT_HIST_REFLECTED) ? RT_RAY_REFLECT : RT_RAY_CAMERA;
     RtHit h;
     bool found = rt_intersect(c->accel, &ray->r, TOL_MIN_ISECT, HUGE_VAL, flags, &h);
@@ -151,10 +162,15 @@ double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtS
         t->level++;
     if (found)
         texture_colour(t, ray, &h, weight, out);
-    else
+    else {
+        if (t->rec)
+            rt_rec_miss(t->rec);
         sky(c, ray, out);
+    }
     if (!continued)
         t->level--;
+    if (t->rec)
+        rt_rec_ray_end(t->rec, out);
     return found ? h.t : HUGE_VAL;
 }
 
@@ -167,6 +183,7 @@ void rt_trace_sample(RtThread *t, double px, double py, RtSample *out)
     ray.hist = 0;
     ray.alpha_bg = c->opt->alpha;
     ray.ins.n = 0;
+    ray.path = 0.0;
     for (int i = 0; i < c->ncam_interiors; i++)
         rt_interiors_push(&ray.ins, c->cam_interior_ids[i], c->cam_interiors[i]);
     /* crand draws from a stream that depends only on where the sample is */

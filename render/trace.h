@@ -91,6 +91,9 @@ typedef struct RtTRay {
     unsigned hist;              /* RT_HIST_*: what this ray's ancestry did (POV's ray flags) */
     int alpha_bg;               /* the background gives transparency (primary/transmitted rays, +UA) */
     RtInteriors ins;
+    double path;                /* added 2026-12-14: distance travelled from the camera to r.o
+                                 * through reflections and refractions; kept only when
+                                 * RtOptions.texture_filter is on (else 0) */
 } RtTRay;
 
 /* Render tiles are this many pixels square: fixed, so AA decisions never depend on threads. */
@@ -105,6 +108,8 @@ typedef struct RtThread {
     struct RtSample *aabuf;     /* adaptive AA (method 2) sub-sample grid, allocated per thread */
     unsigned char *aaflag;
     int aasize;
+    struct RtRecorder *rec;     /* added 2026-12-14: ray-tree recorder (render/raytree.h) for
+                                 * --trace-pixel, NULL in renders (the hooks then cost a test) */
 } RtThread;
 
 /* The colour a ray brings back: rgb plus POV's transmittance toward the background (alpha). */

@@ -210,6 +210,7 @@ int main(int argc, char **argv)
     static const char *const files[] = {
         "objects.test", "modifiers.test", "csg.test", "materials.test", "camera.test",
         "lights.test", "scene.test", "errors.test", "includes.test", "textures.test",
+        "images.test",        /* eval/bld_image.c: image_map, bump_map, ... */
 #ifdef PRT_WITH_MESH
         "mesh.test",          /* meshes are built by eval/bld_mesh.c (render/mesh.am) */
 #endif

@@ -12,6 +12,7 @@
 #include "lexer/keywords.h"
 #include "parser/arena.h"
 #include "parser/ast.h"
+#include "parser/numlist.h"
 #include "parser/parse.h"
 
 typedef struct T { int n, failed; } T;
@@ -388,25 +389,42 @@ static void test_generated(T *t)
        "nesting deeper than the parser stack is an error, not a crash");
     free(got);
     free(deep);
-    /* a long flat list is fine (left recursion) */
-    size_t m = 200000;
-    char *flat = malloc(m * 16 + 64);
-    k = (size_t)sprintf(flat, "face_indices { %zu", m);
-    for (size_t i = 0; i < m; i++) k += (size_t)sprintf(flat + k, ", <%zu,1,2>", i % 1000);
-    k += (size_t)sprintf(flat + k, " }");
-    SrcSet *s = src_new();
-    uint32_t id = src_add_text(s, "flat.pov", flat, k);
-    Diag *d = diag_new(s, stderr);
-    Arena *a = arena_new();
-    Ast *root = NULL;
-    PrsStatus st = prs_parse(a, s, d, id, &root);
-    ok(t, st == PRS_OK && root && root->nkids == 1 && root->kids[0]->nkids == m + 1 &&
-          root->kids[0]->kids[m]->kind == A_VEC && root->kids[0]->kids[m]->kids[0]->num == (double)((m - 1) % 1000),
-       "a 200000-entry face_indices block");
-    arena_free(a);
-    diag_free(d);
-    src_free(s);
-    free(flat);
+    /* a long flat list is fine (left recursion); in a mesh list block it is one packed
+     * A_NUMLIST whose last item decodes to the same value */
+    for (int packed = 0; packed < 2; packed++) {
+        size_t m = 200000;
+        char *flat = malloc(m * 16 + 64);
+        k = (size_t)sprintf(flat, "%s { %zu", packed ? "face_indices" : "polygon", m);
+        for (size_t i = 0; i < m; i++) k += (size_t)sprintf(flat + k, ", <%zu,1,2>", i % 1000);
+        k += (size_t)sprintf(flat + k, " }");
+        SrcSet *s = src_new();
+        uint32_t id = src_add_text(s, "flat.pov", flat, k);
+        Diag *d = diag_new(s, stderr);
+        Arena *a = arena_new();
+        Ast *root = NULL;
+        PrsStatus st = prs_parse(a, s, d, id, &root);
+        if (!packed) {
+            ok(t, st == PRS_OK && root && root->nkids == 1 && root->kids[0]->nkids == m + 1 &&
+                  root->kids[0]->kids[m]->kind == A_VEC &&
+                  root->kids[0]->kids[m]->kids[0]->num == (double)((m - 1) % 1000),
+               "a 200000-entry polygon block");
+        } else {
+            const Ast *nl = st == PRS_OK && root && root->nkids == 1 && root->kids[0]->nkids == 1
+                            ? root->kids[0]->kids[0] : NULL;
+            PrsNumItem it = {0};
+            int last = 0;
+            if (nl && nl->kind == A_NUMLIST && nl->op == (int)(m + 1)) {
+                PrsNumCursor c = { nl->str, nl->span.beg, nl->span.end };
+                while (prs_numlist_next(&c, &it)) last++;
+            }
+            ok(t, last == (int)(m + 1) && it.n == 3 && it.v[0] == (double)((m - 1) % 1000) &&
+                  it.v[2] == 2.0, "a 200000-entry face_indices block is one packed NUMLIST");
+        }
+        arena_free(a);
+        diag_free(d);
+        src_free(s);
+        free(flat);
+    }
 }
 
 static int dump_file(const char *path, int tokens)

@@ -1084,6 +1084,52 @@ static void test_indexed_csg(void **st)
     free(kids);
 }
 
+#define KID_N 10
+
+/* RtHit.sub is the primitive's RtRoot.sub (box: face 0..5 = -x,+x,-y,+y,-z,+z) however deep the
+ * primitive sits: direct, transformed, in a flattened union, in CSG, in an indexed CSG node. */
+static void test_hit_sub(void **st)
+{
+    (void)st;
+    RgObject *direct = mk_box(v3(-1, -1, -1), v3(1, 1, 1));
+    RgObject *moved = mk_box(v3(-1, -1, -1), v3(1, 1, 1));
+    Xform *x = new_xf();
+    xf_translate(x, v3(10, 0, 0));
+    moved->xf = x;
+    RgObject *inner = mk_box(v3(19, -1, -1), v3(21, 1, 1));
+    RgObject *diff = mk_csg(RG_DIFFERENCE, 2, inner, mk_sphere(v3(20, 0, -1), 0.5));
+    RgObject *merged[KID_N];
+    for (int i = 0; i < KID_N; i++)
+        merged[i] = mk_box(v3(29 + 0.1 * i, -1, -1), v3(31, 1 + 0.1 * i, 1 + i));
+    RgObject *mg = new_obj(RG_MERGE);
+    mg->kids = merged;
+    mg->nkids = KID_N;
+    RgObject *list[4] = {direct, moved, diff, mg};
+    RgScene sc;
+    memset(&sc, 0, sizeof sc);
+    sc.objects = list;
+    sc.nobjects = 4;
+    RtAccel *a = rt_accel_build(&sc);
+    assert_non_null(a);
+    static const struct { double x; V3 o, d; int sub; bool sphere; } c[] = {
+        {0, {0, 0.5, -5}, {0, 0, 1}, 4, false},   {0, {5, 0.2, 0.3}, {-1, 0, 0}, 1, false},
+        {10, {0, -5, 0.1}, {0, 1, 0}, 2, false},  {10, {0.3, 0.2, 5}, {0, 0, -1}, 5, false},
+        {20, {0.9, 0.9, -5}, {0, 0, 1}, 4, false}, {20, {0, 0, -5}, {0, 0, 1}, -1, true},
+        {20, {-5, 0.5, 0.5}, {1, 0, 0}, 0, false}, {30, {0.5, 5, 0.5}, {0, -1, 0}, 3, false},
+    };
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+        RtRay r = {v3_add(c[i].o, v3(c[i].x, 0, 0)), c[i].d};
+        RtHit h;
+        if (!rt_intersect(a, &r, 1e-4, HUGE_VAL, 0, &h))
+            fail_msg("case %d: no hit", (int)i);
+        if (c[i].sphere)
+            assert_true(h.obj->kind == RG_SPHERE && h.sub >= 0);
+        else
+            assert_int_equal(h.sub, c[i].sub);
+    }
+    rt_accel_free(a);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1109,6 +1155,7 @@ int main(void)
         cmocka_unit_test_setup(test_bvh_vs_brute, setup),
         cmocka_unit_test_setup(test_bvh_adversarial, setup),
         cmocka_unit_test_setup(test_indexed_csg, setup),
+        cmocka_unit_test_setup(test_hit_sub, setup),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -82,5 +82,18 @@ check polygon_noncoplanar ok "warning: polygon points are not coplanar: the poly
  'polygon { 5, <0,0,0>, <1,0,0>, <1,1,1>, <0,1,0>, <0,0,0> pigment { rgb 1 } }'
 check no_vertices error "error: mesh2 needs vertex_vectors" 'mesh2 { face_indices { 1, <0,1,2> } }'
 
+check uv_index error "$tmp/uv_index.pov:2:132: error: Mesh UV index out of range: 2 (uv_vectors has 2)" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } uv_vectors { 2, <0,0>, <1,0> } face_indices { 1, <0,1,2> } uv_indices { 1, <0,1,2> } }'
+check uv_count error "error: uv_indices has 2 entries but face_indices has 1" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } uv_vectors { 3, <0,0>, <1,0>, <0,1> } face_indices { 1, <0,1,2> } uv_indices { 2, <0,1,2>, <0,1,2> } }'
+check uv_missing_indices error "error: mesh2: uv_vectors has 2 entries but vertex_vectors has 3: uv_indices are needed" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } uv_vectors { 2, <0,0>, <1,0> } face_indices { 1, <0,1,2> } }'
+check uv_ok ok "" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } uv_vectors { 3, <0,0>, <1,0>, <0,1> } face_indices { 1, <0,1,2> } pigment { rgb 1 } }'
+check uv_mesh_ok ok "" \
+ 'mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } triangle { <0,0,0>, <0,1,0>, <-1,0,0> uv_vectors <0,0>, <1,0>, <0,1> } pigment { rgb 1 } }'
+check uv_mesh_nonfinite error "error: mesh triangle uv vector has a non-finite coordinate (NaN or infinity)" \
+ 'mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> uv_vectors <0,0>, <1e308*10,0>, <0,1> } }'
+
 echo "mesh_errors: $((n - fails)) of $n passed"
 [ $fails -eq 0 ]

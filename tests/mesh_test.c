@@ -9,6 +9,7 @@
 #include <math.h>
 #include <cmocka.h>
 #include "render/mesh.h"
+#include "render/scene.h"
 
 #define PI 3.14159265358979323846
 
@@ -289,6 +290,78 @@ static void test_polygon_even_odd(void **st)
     assert_false(rt_poly_inside2d(&p, 5, 2));
 }
 
+
+/* rt_mesh_uv: the uv of a hit is the barycentric blend of its face's uv vectors (uv_indices
+ * or the face indices), after the BVH build reorders the faces; <0, 0> without uv vectors. */
+static void test_mesh_uv(void **st)
+{
+    (void)st;
+    /* a 4 x 4 grid of quads in z = 0, uv = (x / 4, 1 - y / 4) per vertex */
+    enum { N = 4 };
+    float v[(N + 1) * (N + 1)][3];
+    double uv[(N + 1) * (N + 1)][2];
+    uint32_t f[2 * N * N][3];
+    for (int j = 0; j <= N; j++)
+        for (int i = 0; i <= N; i++) {
+            int k = j * (N + 1) + i;
+            v[k][0] = (float)i; v[k][1] = (float)j; v[k][2] = 0.0f;
+            uv[k][0] = i / (double)N; uv[k][1] = 1.0 - j / (double)N;
+        }
+    int nf = 0;
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++) {
+            uint32_t a = (uint32_t)(j * (N + 1) + i), b = a + 1, c = a + N + 1, d = c + 1;
+            f[nf][0] = a; f[nf][1] = b; f[nf][2] = d; nf++;
+            f[nf][0] = a; f[nf][1] = d; f[nf][2] = c; nf++;
+        }
+    RtMesh m;
+    memset(&m, 0, sizeof m);
+    m.v = (const float (*)[3])v;
+    m.nv = (N + 1) * (N + 1);
+    m.f = f;
+    m.nf = (uint32_t)nf;
+    m.uv = (const double (*)[2])uv;
+    m.nuv = m.nv;
+    assert_int_equal(rt_mesh_build(&m, alloc_cb, NULL), 0);
+    RgObject o;
+    memset(&o, 0, sizeof o);
+    o.kind = RG_MESH;
+    o.u.mesh.m = &m;
+    rng_state = 77;
+    for (int n = 0; n < 2000; n++) {
+        V3 orig = v3(0.01 + 3.98 * rnd(), 0.01 + 3.98 * rnd(), -5);
+        double t;
+        int sub = rt_mesh_nearest(&m, orig, v3(0, 0, 1), 0, HUGE_VAL, &t);
+        assert_true(sub >= 0);
+        V3 p = v3(orig.x, orig.y, orig.z + t);
+        double u, w;
+        assert_true(rt_mesh_uv(&o, sub, p, &u, &w));
+        assert_true(fabs(u - p.x / N) < 1e-9);
+        assert_true(fabs(w - (1.0 - p.y / N)) < 1e-9);
+    }
+    /* separate uv indices: every face maps corner k to uv vector k of a 3-entry table */
+    double uv3[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+    uint32_t fu[2 * N * N][3];
+    for (int i = 0; i < nf; i++) { fu[i][0] = 0; fu[i][1] = 1; fu[i][2] = 2; }
+    m.uv = (const double (*)[2])uv3;
+    m.nuv = 3;
+    m.fuv = fu;
+    double u, w;
+    const uint32_t *f0 = m.f[0];
+    V3 a = v3(v[f0[0]][0], v[f0[0]][1], 0), b = v3(v[f0[1]][0], v[f0[1]][1], 0);
+    V3 c = v3(v[f0[2]][0], v[f0[2]][1], 0);
+    V3 q = v3_add(v3_add(v3_scale(a, 0.2), v3_scale(b, 0.3)), v3_scale(c, 0.5));
+    assert_true(rt_mesh_uv(&o, 0, q, &u, &w));
+    assert_true(fabs(u - 0.3) < 1e-9 && fabs(w - 0.5) < 1e-9);
+    m.uv = NULL;
+    assert_true(rt_mesh_uv(&o, 0, q, &u, &w));
+    assert_true(u == 0.0 && w == 0.0);
+    assert_false(rt_mesh_uv(&o, nf, q, &u, &w));
+    o.kind = RG_TRIANGLE;
+    assert_false(rt_mesh_uv(&o, 0, q, &u, &w));
+    free(m.nodes);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -301,6 +374,7 @@ int main(void)
         cmocka_unit_test(test_smooth_normal),
         cmocka_unit_test(test_polygon_even_odd),
         cmocka_unit_test(test_locate_weights),
+        cmocka_unit_test(test_mesh_uv),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -100,10 +100,10 @@ same_image restored.png direct.png "the restored scene renders as the scene file
 # usage errors of the command line
 repl '' +Wx
 expect_status 2 "bad +W"
-expect_err 'prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [scene.pov]' "bad +W"
+expect_err 'prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [--texture-filter=mipmap|none] [scene.pov]' "bad +W"
 repl '' a.pov b.pov
 expect_status 2 "two scenes"
-expect_err 'prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [scene.pov]' "two scenes"
+expect_err 'prt: usage: prt -i [+WW] [+HH] [+A] [+LDIR] [--texture-filter=mipmap|none] [scene.pov]' "two scenes"
 
 # no error: exit status 0
 repl '.help
