@@ -108,6 +108,10 @@ int cli_run_trace_pixel(const CliOptions *o);
  * filter; cancel, progress and file gamma are the caller's). */
 struct RtOptions;
 void cli_render_options(const CliOptions *o, struct RtOptions *ro);
+/* run.c: the warnings about a finished scene (render/scene_check.h) through diag. */
+struct RgScene;
+struct Diag;
+void cli_check_scene(const struct RgScene *s, struct Diag *diag);
 /* compare.c: prt compare; self is the path of the prt program to run for prt's render. */
 int cli_run_compare(const CliOptions *o, const char *self);
 

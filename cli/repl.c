@@ -471,6 +471,7 @@ static void cmd_render(Repl *r, char **args, int nargs)
         free(out);
         return;
     }
+    cli_check_scene(rg, r->diag);
     RtOptions ro;
     rt_options_default(&ro);
     ro.width = w;

@@ -18,6 +18,7 @@
 #include "render/img.h"
 #include "render/render.h"
 #include "render/raytree.h"
+#include "render/scene_check.h"
 
 
 /* The one piece of process state: set by SIGINT/SIGTERM, read by the tracer through
@@ -120,6 +121,16 @@ static void apply_region(const CliOptions *o, float *pix, int w, int h)
                 memset(pix + ((size_t)y * (size_t)w + (size_t)x) * 4, 0, 4 * sizeof(float));
 }
 
+static void check_warn(void *ctx, Span at, const char *msg)
+{
+    diag_warning((Diag *)ctx, at, "%s", msg);
+}
+
+void cli_check_scene(const RgScene *s, Diag *diag)
+{
+    rt_scene_check(s, check_warn, diag);
+}
+
 void cli_render_options(const CliOptions *o, RtOptions *ro)
 {
     rt_options_default(ro);
@@ -200,6 +211,8 @@ static int run_render(const CliOptions *o, double t_start)
         goto done;
     double t1 = now();
     const RgScene *rg = ev_scene(ev);
+    if (rg && diag_errors(diag) == 0)
+        cli_check_scene(rg, diag);
     double t2 = now();
     if (!rg || diag_errors(diag) > 0)
         goto done;
@@ -351,6 +364,7 @@ int cli_run_trace_pixel(const CliOptions *o)
     if (rec && ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {
         const RgScene *rg = ev_scene(ev);
         if (rg && diag_errors(diag) == 0) {
+            cli_check_scene(rg, diag);
             RtOptions ro;
             cli_render_options(o, &ro);
             if (rt_trace_pixel(rg, &ro, o->trace_x, o->trace_y, rec) == 0) {

@@ -50,6 +50,7 @@ typedef struct BldCamera {
     int type;
     V3 location, direction, up, right, sky, look_at;
     double angle;
+    const RgNormal *normal;     /* added by H20: camera normal {}, or NULL */
 } BldCamera;
 
 enum {
@@ -168,5 +169,11 @@ void bld_material_map(Ev *ev, const Ast *block, RgTexture *t);
 /* it is the A_FUNCTION item (already consumed from c): sets pat->kind = RT_PAT_CALLBACK with
  * a compiled, thread-safe cb/cb_ctx (cb_raw 0: POV's wrap of values outside [0,1]). */
 void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat);
+
+/* ---- bld_pattern.c (added by H20) ---- */
+/* A copy of texture chain t with uv_mapping applied to every layer, as `texture { uv_mapping
+ * ... }` does (pigments and normals wrapped, texture maps evaluated at <u, v, 0>). For the
+ * object-level `uv_mapping` modifier. */
+RgTexture *bld_uv_map_texture(Ev *ev, const RgTexture *t);
 
 #endif

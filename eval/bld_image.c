@@ -280,6 +280,18 @@ static char *find_image(Ev *ev, const Spec *s)
     return NULL;
 }
 
+/* The images a scene has read, decoded (BldState.images): a list in the arena. */
+typedef struct ImgCache {
+    struct ImgCache *next;
+    const char *path;
+    Decode d;
+    int gamma_correct, ft;
+    int w, h, has_alpha, npal;
+    const float *pix;
+    const uint8_t *index;
+    const RgColor *pal;
+} ImgCache;
+
 /* Reads and decodes the image into m (pixels, palette, alpha) by POV-Ray 3.7's rules. */
 static void load_image(Ev *ev, const Spec *s, int gamma_correct, RtImageMap *m)
 {
@@ -304,20 +316,7 @@ static void load_image(Ev *ev, const Spec *s, int gamma_correct, RtImageMap *m)
         gif_info(f, &pi);
     }
     fclose(f);
-    ImgBuf img;
-    char err[512];
-    if (img_read(path, &img, err, sizeof err) != 0) {
-        /* the module's message names the file again ("cannot read 'PATH': why"): keep the why */
-        const char *why = err;
-        size_t pl = strlen(path);
-        if (strncmp(why, "cannot read '", 13) == 0 && strncmp(why + 13, path, pl) == 0 &&
-            strncmp(why + 13 + pl, "': ", 3) == 0)
-            why += 16 + pl;
-        free(path);
-        ev_error(ev, s->at, "cannot read image file \"%s\": %s", s->name, why);
-    }
     m->path = strcpy(bld_alloc(ev, strlen(path) + 1), path);
-    free(path);
 
     /* the decoding POV-Ray applies */
     double work;
@@ -348,9 +347,9 @@ static void load_image(Ev *ev, const Spec *s, int gamma_correct, RtImageMap *m)
             else if (pi.has_gama && pi.gama > 0) { d.file.kind = 1; d.file.g = 1.0 / pi.gama; }
             else d.file = have_default ? def : srgb;
             break;
-        case FT_PPM: case FT_PGM:
+        case FT_PPM: case FT_PGM: case FT_TIFF:
             if (have_default) d.file = def;
-            else d.correct = 0;             /* POV-Ray: PPM/PGM only with a default gamma */
+            else d.correct = 0;             /* POV-Ray: PPM/PGM/TIFF only with a default gamma (measured) */
             break;
         case FT_HDR: case FT_EXR:
             if (s->gamma_given) d.file = def;
@@ -363,6 +362,38 @@ static void load_image(Ev *ev, const Spec *s, int gamma_correct, RtImageMap *m)
     }
     if (d.correct && d.file.kind == 0 && d.work == 1.0)
         d.correct = 0;
+
+    /* one read per file and decoding per scene */
+    for (const ImgCache *e = ev->bld->images; e; e = e->next)
+        if (strcmp(e->path, path) == 0 && e->d.correct == d.correct && e->d.work == d.work &&
+            e->d.file.kind == d.file.kind && e->d.file.g == d.file.g && e->gamma_correct == gamma_correct &&
+            e->ft == s->ft) {
+            free(path);
+            m->path = e->path;
+            m->w = e->w;
+            m->h = e->h;
+            m->width = e->w;
+            m->height = e->h;
+            m->pix = e->pix;
+            m->has_alpha = e->has_alpha;
+            m->index = e->index;
+            m->pal = e->pal;
+            m->npal = e->npal;
+            m->premul = s->premul_given ? s->premul : s->ft == FT_EXR;
+            return;
+        }
+    ImgBuf img;
+    char err[512];
+    if (img_read(path, &img, err, sizeof err) != 0) {
+        /* the module's message names the file again ("cannot read 'PATH': why"): keep the why */
+        const char *why = err;
+        size_t pl = strlen(path);
+        if (strncmp(why, "cannot read '", 13) == 0 && strncmp(why + 13, path, pl) == 0 &&
+            strncmp(why + 13 + pl, "': ", 3) == 0)
+            why += 16 + pl;
+        free(path);
+        ev_error(ev, s->at, "cannot read image file \"%s\": %s", s->name, why);
+    }
 
     int w = img.width, h = img.height, nch = img.channels;
     m->w = w;
@@ -439,6 +470,21 @@ static void load_image(Ev *ev, const Spec *s, int gamma_correct, RtImageMap *m)
         }
     }
     img_free(&img);
+    ImgCache *e = bld_alloc(ev, sizeof *e);
+    e->path = m->path;
+    e->d = d;
+    e->gamma_correct = gamma_correct;
+    e->ft = s->ft;
+    e->w = m->w;
+    e->h = m->h;
+    e->pix = m->pix;
+    e->has_alpha = m->has_alpha;
+    e->index = m->index;
+    e->pal = m->pal;
+    e->npal = m->npal;
+    e->next = ev->bld->images;
+    ev->bld->images = e;
+    free(path);
 }
 
 static void map_init(RtImageMap *m)
@@ -575,18 +621,10 @@ void bld_image_map_pigment(Ev *ev, const Ast *block, RgPigment *p)
     p->pattern = m;
 }
 
-/* image_pattern and bump_map: no gamma correction unless `gamma` is given (POV-Ray warns). */
-static void warn_gamma(Ev *ev, const Ast *block)
-{
-    (void)ev;
-    (void)block;
-}
-
 void bld_image_pattern(Ev *ev, const Ast *block, RtPattern *pat)
 {
     EvCursor c;
-    RtImageMap *m = new_map(ev, &c, block, 0);
-    warn_gamma(ev, block);
+    RtImageMap *m = new_map(ev, &c, block, 0);     /* POV: no gamma unless `gamma` is given */
     const Ast *it;
     while ((it = ev_next(ev, &c))) {
         if (common_item(ev, &c, it, m, 0))

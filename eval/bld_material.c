@@ -479,9 +479,12 @@ RgInterior *bld_interior(Ev *ev, const Ast *block, const RgInterior *base)
 /* ---- material ------------------------------------------------------------------------------ */
 
 /* Puts layer chain `top` over `below` (a copy of top's chain ends in below). */
-static RgTexture *link_layers(Ev *ev, RgTexture *top, RgTexture *below)
+static RgTexture *link_layers(Ev *ev, RgTexture *top, RgTexture *below, Span at)
 {
     if (!below) return top;
+    /* POV-Ray 3.7's parse errors: a texture_map / texture list / average is a whole texture */
+    if (top->tmap) ev_error(ev, at, "cannot layer a patterned texture over another");
+    if (below->tmap) ev_error(ev, at, "cannot layer over a patterned texture");
     RgTexture *r = bld_tex_copy_chain(ev, top), *last = r;
     while (last->next_layer) last = last->next_layer;
     last->next_layer = below;
@@ -508,9 +511,9 @@ BldMaterial *bld_material(Ev *ev, const Ast *block, const BldMaterial *base)
             continue;
         }
         if (it->kind == A_BLOCK && it->op == K_texture) {
-            m->tex = link_layers(ev, bld_texture(ev, it), m->tex);
+            m->tex = link_layers(ev, bld_texture(ev, it), m->tex, it->span);
         } else if (it->kind == A_BLOCK && it->op == K_interior_texture) {
-            m->itex = link_layers(ev, bld_texture(ev, it), m->itex);
+            m->itex = link_layers(ev, bld_texture(ev, it), m->itex, it->span);
         } else if (it->kind == A_BLOCK && it->op == K_interior) {
             m->inter = bld_interior(ev, it, m->inter);
         } else {
@@ -546,7 +549,8 @@ void bld_default(Ev *ev, const Ast *blocks)
 
 void bld_texture_layer(Ev *ev, Value *acc, const Value *top)
 {
-    acc->u.tex = link_layers(ev, top->u.tex, acc->u.tex);
+    Span none = { SRC_NONE, 0, 0 };     /* (unused: no caller; the checks need a span) */
+    acc->u.tex = link_layers(ev, top->u.tex, acc->u.tex, none);
 }
 
 /* ---- sky_sphere ---------------------------------------------------------------------------- */

@@ -378,9 +378,44 @@ static void *buf_to_arena(Ev *ev, Buf *b)
 /* Per-mesh scratch buffers are malloc'd: on an error (longjmp) they leak. Errors end the
  * run, so that is accepted; the arena owns everything that survives. */
 
-static V3 next_unit_vector(Ev *ev, EvCursor *c, const char *what)
+/* Vectors read from a cursor that may meet a packed run of literals (A_NUMLIST: the lexer packs
+ * the leading vectors of triangle and smooth_triangle blocks): decoded from the source text,
+ * with c->last set to each item's span as the cursor would. */
+typedef struct Vr { int in_nl; PrsNumCursor nc; uint32_t file; } Vr;
+
+static V3 vr_vector(Ev *ev, EvCursor *c, Vr *r)
 {
-    V3 v = ev_next_vector(ev, c);
+    for (;;) {
+        if (r->in_nl) {
+            PrsNumItem it;
+            if (prs_numlist_next(&r->nc, &it)) {
+                c->last = (Span){ r->file, it.beg, it.end };
+                if (it.n == 0) return v3(it.v[0], it.v[0], it.v[0]);
+                return v3(it.v[0], it.v[1], it.n > 2 ? it.v[2] : 0.0);
+            }
+            r->in_nl = 0;
+        }
+        const Ast *a = ev_peek(ev, c);
+        if (!a || a->kind != A_NUMLIST) return ev_next_vector(ev, c);
+        ev_next(ev, c);
+        r->in_nl = 1;
+        r->nc = (PrsNumCursor){ a->str, a->span.beg, a->span.end };
+        r->file = a->span.file;
+    }
+}
+
+/* After the vectors of block kw: a packed item left over is as unexpected as any expression. */
+static void vr_end(Ev *ev, Vr *r, int kw)
+{
+    PrsNumItem it;
+    if (r->in_nl && prs_numlist_next(&r->nc, &it))
+        ev_error(ev, (Span){ r->file, it.beg, it.end }, "unexpected expression in %s", kw_name(kw));
+    r->in_nl = 0;
+}
+
+static V3 next_unit_vector(Ev *ev, EvCursor *c, Vr *r, const char *what)
+{
+    V3 v = r ? vr_vector(ev, c, r) : ev_next_vector(ev, c);
     check_finite(ev, c->last, v, what);
     double l = v3_len(v);
     return l > 0 ? v3_scale(v, 1.0 / l) : v;
@@ -415,7 +450,7 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
     while ((it = ev_peek(ev, c))) {
         if (it->kind == A_KW && it->op == K_inside_vector) {
             ev_next(ev, c);
-            in.inside = next_unit_vector(ev, c, "inside_vector");
+            in.inside = next_unit_vector(ev, c, NULL, "inside_vector");
             in.has_inside = v3_len(in.inside) > 0;
             continue;
         }
@@ -425,11 +460,13 @@ static RgObject *mesh_block(Ev *ev, const Ast *block, EvCursor *c)
         EvCursor tc;
         ev_cursor_init(ev, &tc, it);
         V3 p[3], n[3];
+        Vr vr = {0};
         for (int k = 0; k < 3; k++) {
-            p[k] = ev_next_vector(ev, &tc);
+            p[k] = vr_vector(ev, &tc, &vr);
             check_finite(ev, tc.last, p[k], "mesh triangle vertex");
-            if (smooth) n[k] = next_unit_vector(ev, &tc, "mesh triangle normal");
+            if (smooth) n[k] = next_unit_vector(ev, &tc, &vr, "mesh triangle normal");
         }
+        vr_end(ev, &vr, it->op);
         int32_t tex = -1;
         double uvs[3][2] = {{0, 0}, {0, 0}, {0, 0}};
         int has_uv = 0;
@@ -536,9 +573,7 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
     rd_init(ev, &r, blk);
     uint32_t cnt = rd_count(&r);
     uint32_t (*f)[3] = bld_alloc(ev, (size_t)(cnt ? cnt : 1) * sizeof *f);
-    int32_t *tex = NULL;
-    if (with_tex) tex = malloc((size_t)(cnt ? cnt : 1) * 3 * sizeof *tex);   /* ta tb tc */
-    if (with_tex && !tex) ev_error(ev, blk->span, "out of memory reading a mesh");
+    int32_t *tex = NULL;        /* ta tb tc per face, allocated at the first texture index */
     int is_face = blk->op == K_face_indices, is_uv = blk->op == K_uv_indices;
     for (uint32_t i = 0; i < cnt; i++) {
         if (!rd_peek(&r)) rd_short(&r, "index triples", cnt, i);
@@ -556,8 +591,13 @@ static uint32_t (*read_indices(Ev *ev, const Ast *blk, uint32_t *n, uint32_t lim
             f[i][k] = (uint32_t)x;
         }
         if (with_tex) {
-            tex[3 * i] = tex[3 * i + 1] = tex[3 * i + 2] = -1;
+            if (tex) tex[3 * i] = tex[3 * i + 1] = tex[3 * i + 2] = -1;
             if (rd_next_is_float(&r)) {
+                if (!tex) {
+                    tex = malloc((size_t)cnt * 3 * sizeof *tex);
+                    if (!tex) ev_error(ev, blk->span, "out of memory reading a mesh");
+                    for (uint32_t j = 0; j < 3 * (i + 1); j++) tex[j] = -1;
+                }
                 double t[3];
                 int nt = 0;
                 while (nt < 3 && rd_next_is_float(&r)) t[nt++] = rd_float(&r);
@@ -646,7 +686,7 @@ static RgObject *mesh2_block(Ev *ev, const Ast *block, EvCursor *c)
     while ((it = ev_peek(ev, c))) {
         if (it->kind == A_KW && it->op == K_inside_vector) {
             ev_next(ev, c);
-            in.inside = next_unit_vector(ev, c, "inside_vector");
+            in.inside = next_unit_vector(ev, c, NULL, "inside_vector");
             in.has_inside = v3_len(in.inside) > 0;
             continue;
         }
@@ -736,20 +776,32 @@ done:
                      "uv_indices are needed", in.nuv, in.nv);
         in.fuv = bld_alloc(ev, (size_t)(nf ? nf : 1) * sizeof *in.fuv);   /* zeroed: all 0 */
     }
-    /* drop degenerate faces (as POV-Ray does), keep the arrays parallel */
-    uint32_t (*ff)[3] = fn == f && fn ? bld_alloc(ev, (size_t)nf * sizeof *ff) : NULL;
-    if (ff) { memcpy(ff, f, (size_t)nf * sizeof *ff); fn = ff; }
+    /* drop degenerate faces (as POV-Ray does), keep the arrays parallel. Faces whose normals
+     * fail POV-Ray's test are shaded flat (fn[i][0] = RT_MESH_FLAT): when the normal indices are
+     * the face indices, they get an array of their own only if some face needs that mark. */
+    if (fn && fn == f) {
+        int any_flat = 0;
+        for (uint32_t i = 0; i < nf && !any_flat; i++)
+            any_flat = !rt_mesh_face_degenerate(in.v[f[i][0]], in.v[f[i][1]], in.v[f[i][2]]) &&
+                       !smooth_ok(in.v[f[i][0]], in.v[f[i][1]], in.v[f[i][2]], in.vn[f[i][0]],
+                                  in.vn[f[i][1]], in.vn[f[i][2]]);
+        if (any_flat) {
+            uint32_t (*ff)[3] = bld_alloc(ev, (size_t)nf * sizeof *ff);
+            memcpy(ff, f, (size_t)nf * sizeof *ff);
+            fn = ff;
+        }
+    }
     uint32_t k = 0, ndegen = 0;
     for (uint32_t i = 0; i < nf; i++) {
         if (rt_mesh_face_degenerate(in.v[f[i][0]], in.v[f[i][1]], in.v[f[i][2]])) { ndegen++; continue; }
         if (k != i) {
             memcpy(f[k], f[i], sizeof f[k]);
-            if (fn) memcpy(fn[k], fn[i], sizeof fn[k]);
+            if (fn && fn != f) memcpy(fn[k], fn[i], sizeof fn[k]);
             if (in.fuv) memcpy(in.fuv[k], in.fuv[i], sizeof in.fuv[k]);
             if (in.ftex) in.ftex[k] = in.ftex[i];
         }
-        if (fn && !smooth_ok(in.v[f[k][0]], in.v[f[k][1]], in.v[f[k][2]], in.vn[fn[k][0]],
-                             in.vn[fn[k][1]], in.vn[fn[k][2]]))
+        if (fn && fn != f && !smooth_ok(in.v[f[k][0]], in.v[f[k][1]], in.v[f[k][2]], in.vn[fn[k][0]],
+                                         in.vn[fn[k][1]], in.vn[fn[k][2]]))
             fn[k][0] = RT_MESH_FLAT;
         k++;
     }
@@ -767,11 +819,13 @@ static RgObject *triangle_block(Ev *ev, const Ast *block, EvCursor *c)
 {
     int smooth = block->op == K_smooth_triangle;
     RtTri *t = bld_alloc(ev, sizeof *t);
+    Vr vr = {0};
     for (int k = 0; k < 3; k++) {
-        t->p[k] = ev_next_vector(ev, c);
+        t->p[k] = vr_vector(ev, c, &vr);
         check_finite(ev, c->last, t->p[k], "triangle vertex");
-        if (smooth) t->n[k] = next_unit_vector(ev, c, "smooth_triangle normal");
+        if (smooth) t->n[k] = next_unit_vector(ev, c, &vr, "smooth_triangle normal");
     }
+    vr_end(ev, &vr, block->op);
     V3 ng = v3_cross(v3_sub(t->p[0], t->p[1]), v3_sub(t->p[2], t->p[1]));
     double len = v3_len(ng);
     t->smooth = smooth;

@@ -2,6 +2,7 @@
  * placement of built objects (texture/interior/flag push-down, lights out of CSG). */
 #include <string.h>
 #include "eval/bld.h"
+#include "render/mesh.h"
 
 static const char *obj_kind_name(RgKind k)
 {
@@ -228,6 +229,45 @@ static void set_flag(RgObject *o, unsigned f, int on)
     else o->flags &= ~f;
 }
 
+/* POV-Ray's patch objects: surfaces without an inside (triangles, a mesh without
+ * inside_vector). POV-Ray does not invert them ("Cannot invert a patch object."). */
+static int is_patch(const RgObject *o)
+{
+    if (o->kind == RG_TRIANGLE || o->kind == RG_SMOOTH_TRIANGLE) return 1;
+    if (o->kind == RG_MESH) return !(o->u.mesh.m && o->u.mesh.m->has_inside);
+    return 0;
+}
+
+/* The first patch object in o's tree (o itself included), or NULL. */
+static const RgObject *find_patch(const RgObject *o, int depth)
+{
+    if (is_patch(o)) return o;
+    if (depth > 200) return NULL;
+    for (int i = 0; i < o->nkids; i++) {
+        const RgObject *p = find_patch(o->kids[i], depth + 1);
+        if (p) return p;
+    }
+    return NULL;
+}
+
+/* Modifiers parsed but without any effect on the object they modify: warned where they stand
+ * (docs/TESTING.md lists them). */
+static void modifier_inverse(Ev *ev, const Ast *it, RgObject *o)
+{
+    const RgObject *p = find_patch(o, 0);
+    if (p == o) {
+        /* as POV-Ray, the patch is left as it is */
+        ev_warning(ev, it->span, "cannot invert a patch object: inverse has no effect on a %s "
+                   "(it has no inside%s)", obj_kind_name(o->kind),
+                   o->kind == RG_MESH ? "; give the mesh an inside_vector" : "");
+        return;
+    }
+    if (p)
+        ev_warning(ev, it->span, "cannot invert a patch object: inverse has no effect on the %s "
+                   "in this %s", obj_kind_name(p->kind), obj_kind_name(o->kind));
+    o->flags ^= RG_INVERSE;
+}
+
 /* OBJECT_MODIFIER (any object): returns 0 when `it` is not one. */
 static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
 {
@@ -328,12 +368,26 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         ev_warning(ev, it->span, "cutaway_textures is not supported yet (ignored)");
         return 1;
 
-    case K_hollow:
-        set_flag(o, RG_HOLLOW, flag_bool(ev, c));
+    case K_hollow: {
+        int on = flag_bool(ev, c);
+        if (on && is_patch(o))
+            ev_warning(ev, it->span, "hollow has no effect on a %s: it has no inside",
+                       obj_kind_name(o->kind));
+        set_flag(o, RG_HOLLOW, on);
         o->flags |= RG_HOLLOW_SET;
         return 1;
-    case K_inverse: o->flags ^= RG_INVERSE; return 1;
-    case K_sturm: set_flag(o, RG_STURM, flag_bool(ev, c)); return 1;
+    }
+    case K_inverse: modifier_inverse(ev, it, o); return 1;
+    case K_sturm: {
+        int on = flag_bool(ev, c);
+        /* of prt's shapes only the torus solves its equation with Sturm sequences; POV-Ray
+         * stops with "Keyword 'sturm' cannot be used with this object." elsewhere */
+        if (on && o->kind != RG_TORUS)
+            ev_warning(ev, it->span, "sturm has no effect on a %s: only torus uses it "
+                       "(POV-Ray rejects it here)", obj_kind_name(o->kind));
+        set_flag(o, RG_STURM, on);
+        return 1;
+    }
     case K_hierarchy: (void)flag_bool(ev, c); return 1;
     case K_uv_mapping: ev_error(ev, it->span, "uv_mapping is not supported yet");
     default: return 0;

@@ -7,6 +7,7 @@
 #include "eval/bld.h"
 #include "render/accel.h"
 #include "render/pattern.h"
+#include "render/image_map.h"
 
 #define BLD_MAX_MAP 256      /* POV-Ray's limit on blend map entries */
 
@@ -332,7 +333,7 @@ static const RtDensityFile *density_file(Ev *ev, EvCursor *c, Span at)
     RtDensityFile *d = bld_alloc(ev, sizeof *d);
     const char *err = rt_density_load(path, density_alloc, ev, d);
     free(path);
-    if (err) ev_error(ev, ns->span, "%s \"%s\"", err, name);
+    if (err) ev_error(ev, ns->span, "density file \"%s\": %s", name, err);
     return d;
 }
 
@@ -729,7 +730,11 @@ static RgTexture *uv_push_texture(Ev *ev, const RgTexture *t, Span at, int depth
         if (r->pigment && !pig_is_uv(r->pigment)) r->pigment = uv_wrap_pigment(ev, r->pigment);
         if (r->normal && r->normal->pattern
             && !((const RtNormalPattern *)r->normal->pattern)->pat.uv_mapping)
-            r->normal = uv_wrap_normal(ev, r->normal);
+        {
+            RgNormal *w = uv_wrap_normal(ev, r->normal);
+            ((RtNormalPattern *)w->pattern)->uv_texture = 1;
+            r->normal = w;
+        }
     }
     r->next_layer = uv_push_texture(ev, t->next_layer, at, depth + 1);
     return r;
@@ -831,6 +836,26 @@ int bld_pigment_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgPigment *p, i
                            pp->pat.kind == RT_PAT_AVERAGE);
         pp->sub = (const RgPigment *const *)subs;
         pp->cmap.n = 0;
+        return 1;
+    }
+    if (p->kind == RG_PIG_IMAGE && p->pattern && (it->kind == A_KW || it->kind == A_BLOCK)) {
+        /* warps and turbulence on an image_map: a copy of the map with its own warp list
+         * (render/image_map.c applies it before the lookup) */
+        const RtImageMap *om = p->pattern;
+        RtPattern *wp = bld_alloc(ev, sizeof *wp);
+        if (om->warp) *wp = *om->warp;
+        else {
+            rt_pattern_init(wp, RT_PAT_PLAIN);
+            wp->noise_generator = 0;
+        }
+        if (!pattern_mod(ev, c, it, wp, &p->xf)) return 0;
+        if (wp->noise_generator == 0) wp->noise_generator = ev->scene->globals.noise_generator;
+        if (wp->noise_generator == 0) wp->noise_generator = RT_NOISE_RANGE_CORRECTED;
+        RtImageMap *m = bld_alloc(ev, sizeof *m);
+        *m = *om;
+        atomic_init(&m->tex, NULL);
+        m->warp = wp;
+        p->pattern = m;
         return 1;
     }
     if (it->kind == A_KW || it->kind == A_BLOCK) {
@@ -1177,4 +1202,12 @@ const void *bld_pattern_xf_texmap(Ev *ev, const void *tmap, const Xform *t)
     for (int i = 0; i < om->n; i++) subs[i] = bld_xf_texture(ev, om->tex[i], t);
     tm->tex = subs;
     return tm;
+}
+
+/* The object-level `uv_mapping` modifier (bld_object.c): POV-Ray 3.7 renders it as
+ * `texture { uv_mapping ... }` on every layer (measured byte-identical). */
+RgTexture *bld_uv_map_texture(Ev *ev, const RgTexture *t)
+{
+    Span none = { SRC_NONE, 0, 0 };
+    return uv_push_texture(ev, t, none, 0);
 }

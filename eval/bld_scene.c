@@ -53,6 +53,7 @@ static void camera_defaults(BldCamera *c)
     c->sky = v3(0, 1, 0);
     c->look_at = v3(0, 0, 1);
     c->angle = 90;
+    c->normal = NULL;
 }
 
 static void camera_transform(BldCamera *c, const Xform *t)
@@ -103,15 +104,17 @@ static void ortho_resize(BldCamera *cam)
 static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at);
 
 /* The next camera item: a transform (*is_xf set, *step filled) or a keyword; normal blocks
- * are skipped with a warning, anything else is an error. NULL at the end of the block. */
-static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf)
+ * are read into cam->normal (POV-Ray perturbs each primary ray's direction with it, the
+ * pattern evaluated at the ray's image-plane point <x, y, 0>, x and y in [-0.5, 0.5]);
+ * anything else is an error. NULL at the end of the block. */
+static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf, BldCamera *cam)
 {
     const Ast *it;
     while ((it = ev_next(ev, c))) {
         if ((*is_xf = bld_xform_item(ev, c, it, step)))
             return it;
         if (it->kind == A_BLOCK && it->op == K_normal) {
-            ev_warning(ev, it->span, "camera normal is not supported (ignored)");
+            cam->normal = bld_normal(ev, it, cam->normal);
             continue;
         }
         if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
@@ -157,7 +160,7 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
     const Ast *it;
     Xform step;
     int is_xf;
-    while ((it = next_camera_item(ev, c, &step, &is_xf))) {
+    while ((it = next_camera_item(ev, c, &step, &is_xf, cam))) {
         if (is_xf) {
             camera_transform(cam, &step);
             continue;
@@ -245,7 +248,7 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
     V3 look_at = cam->look_at;
     const Ast *it;
     int is_xf;
-    while ((it = next_camera_item(ev, &c, &step, &is_xf))) {
+    while ((it = next_camera_item(ev, &c, &step, &is_xf, cam))) {
         if (is_xf) {
             xf_compose(&acc, &acc, &step);
             continue;
@@ -297,6 +300,7 @@ static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at)
 void bld_resolve_camera(const BldCamera *in, RgCamera *out)
 {
     out->kind = in->type == BLD_CAM_ORTHOGRAPHIC ? RG_CAM_ORTHOGRAPHIC : RG_CAM_PERSPECTIVE;
+    out->normal = in->normal;
     out->location = in->location;
     out->direction = in->direction;
     out->right = in->right;

@@ -2,7 +2,6 @@
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include "eval/evcore.h"
 #include "eval/bld.h"
@@ -50,13 +49,16 @@ static _Noreturn void fail(Cc *cc, Span at, const char *fmt, ...)
     longjmp(cc->fail, 1);
 }
 
-static void *grow(void *p, int *cap, int need, size_t el)
+/* Working arrays live in the arena (an evaluation error may longjmp out of the compiler at
+ * any point, e.g. from a macro it calls, and nothing must leak then). */
+#define grow(p, cap, need, el) grow_in(cc->ev, (p), (cap), (need), (el))
+static void *grow_in(Ev *ev, void *p, int *cap, int need, size_t el)
 {
     if (need <= *cap) return p;
     int nc = *cap ? *cap * 2 : 32;
     while (nc < need) nc *= 2;
-    void *q = realloc(p, el * (size_t)nc);
-    if (!q) abort();
+    void *q = arena_alloc(ev->arena, el * (size_t)nc);
+    if (p && *cap) memcpy(q, p, el * (size_t)*cap);
     *cap = nc;
     return q;
 }
@@ -527,6 +529,190 @@ static RtFn *new_fn(Ev *ev, RtFnKind kind, int nparams, int ncomp)
     return f;
 }
 
+/* ---- spline functions: function { spline { [linear_spline|quadratic_spline|cubic_spline|
+ * natural_spline] T, V ... } } (POV-Ray 3.7's interpolation; no extrapolation) -------------- */
+
+enum { SPL_LINEAR, SPL_QUADRATIC, SPL_NATURAL, SPL_CUBIC };
+
+typedef struct FnSpline {
+    int type, n, terms;
+    double *par;        /* n ascending parameters */
+    double (*vec)[5];   /* n values */
+    double (*m)[5];     /* natural_spline: second derivatives */
+} FnSpline;
+
+static double spl_linear(const FnSpline *s, int i, int k, double p)
+{
+    double p1 = s->par[i], p2 = s->par[i + 1], v1 = s->vec[i][k], v2 = s->vec[i + 1][k];
+    return (p - p1) * (v2 - v1) / (p2 - p1) + v1;
+}
+
+static double spl_quadratic(const FnSpline *s, int i, int k, double p)
+{
+    double p1 = s->par[i - 1], p2 = s->par[i], p3 = s->par[i + 1];
+    double v1 = s->vec[i - 1][k], v2 = s->vec[i][k], v3 = s->vec[i + 1][k];
+    double n = (p2 - p1) * (p3 - p1) * (p3 - p2);
+    double a = (-p2 * v1 + p3 * v1 + p1 * v2 - p3 * v2 - p1 * v3 + p2 * v3) / n;
+    double b = (p2 * p2 * v1 - p3 * p3 * v1 - p1 * p1 * v2 + p3 * p3 * v2 + p1 * p1 * v3 - p2 * p2 * v3) / n;
+    double c = (-p2 * p2 * p3 * v1 + p2 * p3 * p3 * v1 + p1 * p1 * p3 * v2 - p1 * p3 * p3 * v2 -
+                p1 * p1 * p2 * v3 + p1 * p2 * p2 * v3) / n;
+    return (a * p + b) * p + c;
+}
+
+static double spl_natural(const FnSpline *s, int i, int k, double p)
+{
+    double h = s->par[i + 1] - s->par[i], d = p - s->par[i];
+    double t = s->m[i][k] / 2.0 + (d * (s->m[i + 1][k] - s->m[i][k])) / (6.0 * h);
+    t = -(h / 6.0) * (s->m[i + 1][k] + 2.0 * s->m[i][k]) + (s->vec[i + 1][k] - s->vec[i][k]) / h + d * t;
+    return s->vec[i][k] + d * t;
+}
+
+static double spl_catmull_rom(const FnSpline *s, int i, int k, double p)
+{
+    const double *t = s->par;
+    double dt = t[i + 1] - t[i], u = (p - t[i]) / dt;
+    double v0 = s->vec[i - 1][k], v1 = s->vec[i][k], v2 = s->vec[i + 1][k], v3 = s->vec[i + 2][k];
+    double d0 = ((v1 - v0) / (t[i] - t[i - 1]) + (v2 - v1) / (t[i + 1] - t[i])) / 2.0 * dt;
+    double d1 = ((v3 - v2) / (t[i + 2] - t[i + 1]) + (v2 - v1) / (t[i + 1] - t[i])) / 2.0 * dt;
+    return v1 * (2 * u * u * u - 3 * u * u + 1) + v2 * (3 * u * u - 2 * u * u * u) +
+           d0 * (u * u * u - 2 * u * u + u) + d1 * (u * u * u - u * u);
+}
+
+/* the first entry with a parameter greater than t (0 before the first, n after the last) */
+static int spl_find(const FnSpline *s, double t)
+{
+    if (t <= s->par[0]) return 0;
+    if (t >= s->par[s->n - 1]) return s->n;
+    int lo = 0, hi = s->n - 1;      /* par[lo] < t <= par[hi] */
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (t > s->par[mid]) lo = mid;
+        else hi = mid;
+    }
+    return hi;
+}
+
+static void native_spline(const void *ctx, const double *a, double out[5])
+{
+    const FnSpline *s = ctx;
+    double p = a[0];
+    if (s->n == 1) { memcpy(out, s->vec[0], sizeof(double) * 5); return; }
+    int i = spl_find(s, p);
+    for (int k = 0; k < 5; k++) {
+        double v;
+        if (s->type == SPL_CUBIC) {
+            if (s->n == 2) v = (s->vec[0][k] + s->vec[1][k]) / 2.0;
+            else if (i < 2) v = s->vec[1][k];
+            else if (i >= s->n - 1) v = s->vec[s->n - 2][k];
+            else v = spl_catmull_rom(s, i - 1, k, p);
+        } else if (i == 0) {
+            v = s->vec[0][k];
+        } else if (i >= s->n) {
+            v = s->vec[s->n - 1][k];
+        } else if (s->type == SPL_LINEAR || (s->type == SPL_QUADRATIC && s->n == 2)) {
+            v = spl_linear(s, i - 1, k, p);
+        } else if (s->type == SPL_QUADRATIC) {
+            v = spl_quadratic(s, i > 1 ? i - 1 : i, k, p);
+        } else {
+            v = spl_natural(s, i - 1, k, p);
+        }
+        out[k] = v;
+    }
+}
+
+static void spl_natural_setup(Ev *ev, FnSpline *s)
+{
+    int n = s->n;
+    s->m = arena_alloc(ev->arena, sizeof *s->m * (size_t)n);
+    memset(s->m, 0, sizeof *s->m * (size_t)n);
+    if (n < 3) return;
+    double h[n], b[n], u[n], v[n];
+    for (int k = 0; k < 5; k++) {
+        for (int i = 0; i <= n - 2; i++) {
+            h[i] = s->par[i + 1] - s->par[i];
+            b[i] = (s->vec[i + 1][k] - s->vec[i][k]) / h[i];
+        }
+        u[1] = 2 * (h[0] + h[1]);
+        v[1] = 6 * (b[1] - b[0]);
+        for (int i = 2; i <= n - 2; i++) {
+            u[i] = 2 * (h[i] + h[i - 1]) - (h[i - 1] * h[i - 1]) / u[i - 1];
+            v[i] = 6 * (b[i] - b[i - 1]) - (h[i - 1] * v[i - 1]) / u[i - 1];
+        }
+        s->m[n - 1][k] = 0;
+        for (int i = n - 2; i > 0; i--) s->m[i][k] = (v[i] - h[i] * s->m[i + 1][k]) / u[i];
+        s->m[0][k] = 0;
+    }
+}
+
+static RtFn *compile_spline(Ev *ev, const Ast *b)
+{
+    FnSpline *s = arena_alloc(ev->arena, sizeof *s);
+    memset(s, 0, sizeof *s);
+    int cap = 16;
+    s->par = arena_alloc(ev->arena, sizeof *s->par * (size_t)cap);
+    s->vec = arena_alloc(ev->arena, sizeof *s->vec * (size_t)cap);
+    s->terms = 2;
+    EvCursor c;
+    ev_cursor_init(ev, &c, b);
+    const Ast *it;
+    while ((it = ev_peek(ev, &c))) {
+        if (it->kind == A_KW) {
+            ev_next(ev, &c);
+            switch (it->op) {
+            case K_linear_spline: s->type = SPL_LINEAR; break;
+            case K_quadratic_spline: s->type = SPL_QUADRATIC; break;
+            case K_cubic_spline: s->type = SPL_CUBIC; break;
+            case K_natural_spline: s->type = SPL_NATURAL; break;
+            default: bld_unexpected(ev, it, "spline");
+            }
+            continue;
+        }
+        double t = ev_next_float(ev, &c);
+        const Ast *vi = ev_peek(ev, &c);
+        if (!vi) ev_error(ev, c.last, "spline: a parameter needs a value after it");
+        Value v;
+        ev_next_value(ev, &c, &v);
+        double w[5] = {0, 0, 0, 0, 0};
+        int terms;
+        if (v.kind == V_FLOAT) {          /* a float is promoted to every component */
+            for (int k = 0; k < 5; k++) w[k] = v.u.f;
+            terms = 1;
+        }
+        else if (v.kind == V_VECTOR || v.kind == V_COLOR) {
+            terms = v.kind == V_COLOR ? 5 : v.n;
+            memcpy(w, v.u.v, sizeof w);
+        } else {
+            ev_error(ev, vi->span, "spline: expected a float or vector, not %s", ev_value_desc(&v));
+        }
+        if (terms > s->terms) s->terms = terms;
+        /* sorted insert; an equal parameter replaces the entry */
+        int i = 0;
+        while (i < s->n && s->par[i] < t) i++;
+        if (i < s->n && s->par[i] == t) { memcpy(s->vec[i], w, sizeof w); continue; }
+        if (s->n == cap) {
+            int nc = cap * 2;
+            double *np = arena_alloc(ev->arena, sizeof *np * (size_t)nc);
+            double (*nv)[5] = arena_alloc(ev->arena, sizeof *nv * (size_t)nc);
+            memcpy(np, s->par, sizeof *np * (size_t)s->n);
+            memcpy(nv, s->vec, sizeof *nv * (size_t)s->n);
+            s->par = np;
+            s->vec = nv;
+            cap = nc;
+        }
+        memmove(&s->par[i + 1], &s->par[i], sizeof *s->par * (size_t)(s->n - i));
+        memmove(&s->vec[i + 1], &s->vec[i], sizeof *s->vec * (size_t)(s->n - i));
+        s->par[i] = t;
+        memcpy(s->vec[i], w, sizeof w);
+        s->n++;
+    }
+    if (s->n == 0) ev_error(ev, b->span, "spline: no entries");
+    if (s->type == SPL_NATURAL) spl_natural_setup(ev, s);
+    RtFn *f = new_fn(ev, RT_FN_NATIVE, 1, s->terms);
+    f->native = native_spline;
+    f->native_ctx = s;
+    return f;
+}
+
 /* `function { pigment {...} }`, `function { pattern {...} }`, `function { transform {...} }` */
 static void compile_block(Ev *ev, EvFunc *fn, const Ast *b)
 {
@@ -545,6 +731,11 @@ static void compile_block(Ev *ev, EvFunc *fn, const Ast *b)
         f->native_ctx = fn->xf;
         fn->prog = f;
         fn->nparams = 3;
+        return;
+    }
+    if (b->op == K_spline) {
+        fn->prog = compile_spline(ev, b);
+        fn->nparams = 1;
         return;
     }
     fn->cerr = "this kind of function is not supported yet";
@@ -590,8 +781,9 @@ void ev_fn_compile(Ev *ev, EvFunc *fn)
         fn->cerr_at = node->span;
         return;
     }
-    Cc *cc = calloc(1, sizeof *cc);
-    if (!cc) abort();
+    Cc cc_store;
+    Cc *cc = &cc_store;
+    memset(cc, 0, sizeof *cc);
     cc->ev = ev;
     cc->fn = fn;
     if (setjmp(cc->fail) == 0) {
@@ -619,8 +811,4 @@ void ev_fn_compile(Ev *ev, EvFunc *fn)
         fn->cerr = m;
         fn->cerr_at = cc->at;
     }
-    free(cc->code);
-    free(cc->k);
-    free(cc->subs);
-    free(cc);
 }

@@ -215,11 +215,13 @@ static void lex_skip_to(LexState *ls, uint32_t off, yyscan_t sc)
     ls->pos = off;
 }
 
-/* the blocks whose items are long literal lists (mesh2) */
+/* the blocks whose leading items are literal lists: mesh2's lists, and the corners of the
+ * (possibly millions of) triangles of a mesh */
 static int lex_list_kw(int kw)
 {
     return kw == K_vertex_vectors || kw == K_normal_vectors || kw == K_uv_vectors ||
-           kw == K_face_indices || kw == K_normal_indices || kw == K_uv_indices;
+           kw == K_face_indices || kw == K_normal_indices || kw == K_uv_indices ||
+           kw == K_triangle || kw == K_smooth_triangle;
 }
 
 /* ---- macros whose body does not nest with the directives ----

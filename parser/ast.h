@@ -101,7 +101,7 @@ enum { AST_LE = 256, AST_GE, AST_EQ, AST_NE };
  *   A_CALL     commas between arguments are optional too; arguments may be blocks (`Foo(sphere{})`).
  *   A_NUMLIST  (added 2026-12-14, meshes) a run of literal items at the start of a list block
  *              (vertex_vectors, normal_vectors, uv_vectors, face_indices, normal_indices,
- *              uv_indices): numbers and vectors of 2..5 numbers, each what an A_NUM or an A_VEC
+ *              uv_indices, triangle, smooth_triangle): numbers and vectors of 2..5 numbers, each what an A_NUM or an A_VEC
  *              of A_NUMs would be. Packed: op = the number of items, str = the source text of
  *              span.file (the run is str[span.beg .. span.end)), no kids; read it with
  *              parser/numlist.h (prs_numlist_next gives each item's values and span). The

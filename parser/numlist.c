@@ -73,7 +73,7 @@ uint32_t prs_number_len(const char *t, uint32_t len, uint32_t i)
 }
 
 /* white space and comments (an unterminated comment runs to the end: the lexer reports it) */
-static uint32_t skip(const char *t, uint32_t len, uint32_t i)
+static uint32_t skip_slow(const char *t, uint32_t len, uint32_t i)
 {
     for (;;) {
         while (i < len && (t[i] == ' ' || t[i] == '\t' || t[i] == '\r' || t[i] == '\n' ||
@@ -94,6 +94,15 @@ static uint32_t skip(const char *t, uint32_t len, uint32_t i)
     }
 }
 
+static inline uint32_t skip(const char *t, uint32_t len, uint32_t i)
+{
+    while (i < len && (t[i] == ' ' || t[i] == '\n'))  /* the usual case, inline */
+        i++;
+    if (i < len && (t[i] == '/' || t[i] == '\t' || t[i] == '\r' || t[i] == '\f' || t[i] == '\v'))
+        return skip_slow(t, len, i);
+    return i;
+}
+
 static int num_start(const char *t, uint32_t len, uint32_t i)
 {
     return i < len && (is_dig(t[i]) || (t[i] == '.' && i + 1 < len && is_dig(t[i + 1])));
@@ -108,6 +117,24 @@ static uint32_t signed_num(const char *t, uint32_t len, uint32_t i, double *v, u
     if (i < len && t[i] == '-') {
         neg = 1;
         i = skip(t, len, i + 1);
+    }
+    if (v) {                   /* the usual short decimal: length and value in one pass */
+        uint64_t m = 0;
+        uint32_t j = i;
+        while (j < len && is_dig(t[j]) && j - i < 15) m = m * 10 + (uint64_t)(t[j++] - '0');
+        int scale = 0;
+        if (j < len && t[j] == '.' && j > i) {
+            uint32_t d0 = ++j;
+            while (j < len && is_dig(t[j]) && j - i < 16) m = m * 10 + (uint64_t)(t[j++] - '0');
+            scale = (int)(j - d0);
+        }
+        if (j > i && !(j < len && (is_dig(t[j]) || t[j] == 'e' || t[j] == 'E' || t[j] == '.'))) {
+            static const double p10[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
+                                          1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16 };
+            double x = (double)m / p10[scale];     /* exact operands: correctly rounded */
+            *v = neg ? -x : x;
+            return j;
+        }
     }
     uint32_t n = prs_number_len(t, len, i);
     if (!n) return 0;

@@ -288,10 +288,17 @@ static bool filtered_colour(const RtImageMap *m, V3 p, const RtPatCtx *ctx, RgCo
     if (!t)
         return false;
     V3 a, b;
-    /* The pattern's own transform is not in RtPatCtx: the footprint is measured in world units
-     * and taken as pattern units (exact for untransformed pigments; see docs/FILTERING.md). */
-    if (!rt_footprint_axes(ctx, NULL, &a, &b))
+    /* The footprint must be measured in pattern space, through the pigment's transform, which
+     * RtPatCtx carries once pattern.h defines RT_PATCTX_PAT_XF (asked of H20). Without it there
+     * is no filtering (a world-space footprint would blur transformed maps wrongly). */
+#ifdef RT_PATCTX_PAT_XF
+    if (!rt_footprint_axes(ctx, ctx->pat_xf, &a, &b))
         return false;
+#else
+    (void)a;
+    (void)b;
+    return false;
+#endif
     double u, v, d[4];
     if (!uv_of(m, p, &u, &v))
         return false;
@@ -326,6 +333,8 @@ RgColor rt_image_map_color(const RtImageMap *m, V3 p, const RtPatCtx *ctx)
     RgColor clear = {1.0, 1.0, 1.0, 0.0, 1.0};
     if (!m)
         return clear;
+    if (m->warp && m->warp->nwarps > 0)
+        p = rt_pattern_warp(m->warp, p);
     double x, y;
     if (!rt_image_map_pos(m, p, &x, &y))
         return clear;       /* POV: off the map (once) -> clear; the pigment then has no colour */

@@ -57,6 +57,10 @@ struct RtImageMap {
     int material_n;             /* material_map: the number of textures (value = the index) */
     const char *path;           /* the file as found (for messages and H19's file lookups) */
     _Atomic(struct ImgTexture *) tex;   /* --texture-filter: the filtered copy (H19), or NULL */
+    const RtPattern *warp;      /* image_map pigments: warps/turbulence given in the pigment
+                                 * (the pattern's warps list and noise generator; its kind is
+                                 * unused), applied before the lookup (POV's Warp_EPoint); NULL:
+                                 * none. image_pattern/bump_map keep theirs in their RtPattern. */
 };
 
 /* Where point p (image space, after the pattern's transforms) falls on the image for the map's
@@ -70,5 +74,8 @@ RgColor rt_image_map_texel(const RtImageMap *m, double x, double y, int *index);
 /* uvmap.c: the uv coordinates of a point on an object, in the object's own coordinates (before
  * its transform), as POV-Ray 3.7's UVCoord for that shape; sub as RtHit.sub. */
 bool rt_object_uv(const RgObject *o, int sub, V3 local_p, double *u, double *v);
+/* Note on rt_hit_uv (H15): shapes without their own uv (plane, cylinder, cone, disc, quadric,
+ * triangle, polygon) get POV-Ray's default, the world-space hit point's <x, y>, and it returns
+ * true for them too; false only without a hit (u = v = 0). */
 
 #endif

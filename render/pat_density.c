@@ -13,33 +13,33 @@ const char *rt_density_load(const char *path, void *(*alloc)(void *, size_t), vo
 {
     FILE *f = fopen(path, "rb");
     if (!f)
-        return "cannot open the density file";
+        return "cannot open the file";
     unsigned char h[6];
     if (fread(h, 1, 6, f) != 6) {
         fclose(f);
-        return "density file too short for its header";
+        return "too short for the df3 header";
     }
     long nx = (h[0] << 8) | h[1], ny = (h[2] << 8) | h[3], nz = (h[4] << 8) | h[5];
     if (fseek(f, 0, SEEK_END) != 0) {
         fclose(f);
-        return "cannot read the density file";
+        return "cannot read the file";
     }
     long len = ftell(f) - 6;
     long n = nx * ny * nz;
     if (n <= 0) {
         fclose(f);
-        return "density file with an empty voxel grid";
+        return "empty voxel grid";
     }
     int width = len == n ? 1 : len == 2 * n ? 2 : len == 4 * n ? 4 : 0;
     if (!width) {
         fclose(f);
-        return "density file size does not match its voxel grid (1, 2 or 4 bytes per voxel)";
+        return "size does not match the voxel grid (1, 2 or 4 bytes per voxel)";
     }
     unsigned char *raw = alloc(actx, (size_t)len);
     double *v = alloc(actx, sizeof *v * (size_t)n);
     if (fseek(f, 6, SEEK_SET) != 0 || fread(raw, 1, (size_t)len, f) != (size_t)len) {
         fclose(f);
-        return "cannot read the density file";
+        return "cannot read the file";
     }
     fclose(f);
     double maxv = width == 1 ? 255.0 : width == 2 ? 65535.0 : 4294967295.0;

@@ -972,7 +972,11 @@ RgColor rt_pigment_color_ctx(const RgPigment *pig, V3 world_point, const RtPatCt
         return pt_pattern_color(pig, world_point, ctx);
     if (pig->kind == RG_PIG_IMAGE && pig->pattern) {
         V3 q = pig->xf ? xf_inv_point(pig->xf, world_point) : world_point;
-        return rt_image_map_color((const RtImageMap *)pig->pattern, q, ctx);
+        if (!ctx)
+            return rt_image_map_color((const RtImageMap *)pig->pattern, q, NULL);
+        RtPatCtx ic = *ctx;
+        ic.pat_xf = pig->xf;        /* the image's axes, for filtered lookups */
+        return rt_image_map_color((const RtImageMap *)pig->pattern, q, &ic);
     }
     return pig->color;
 }
@@ -1235,8 +1239,14 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
     const RtNormalPattern *np = (const RtNormalPattern *)nrm->pattern;
     const RtPattern *p = &np->pat;
 
-    if (p->uv_mapping && np->nsub > 0)          /* uv_mapping: the entry at <u, v, 0> */
-        return v3_norm(pt_perturb(np->sub[0], pt_uv_point(p, ep, ctx), n, ctx, depth + 1));
+    if (p->uv_mapping && np->nsub > 0) {        /* uv_mapping: the entry at <u, v, 0> */
+        V3 uv = pt_uv_point(p, ep, ctx);
+        if (!np->uv_texture)
+            return v3_norm(pt_perturb(np->sub[0], uv, n, ctx, depth + 1));
+        n = pt_normal_in(nrm, np, n);
+        n = pt_perturb(np->sub[0], uv, n, ctx, depth + 1);
+        return v3_norm(pt_normal_out(nrm, np, n));
+    }
     if (p->kind == RT_PAT_IMAGE && np->bump_map)  /* bump_map (render/image_map.c) */
         return rt_bump_map_perturb(nrm, ep, n, ctx);
     if (np->nsub > 0 && p->kind != RT_PAT_AVERAGE) {        /* normal_map */

@@ -157,6 +157,10 @@ typedef struct RtPatCtx {
      * pixel's ray beam at the hit (0 unless texture filtering is on: --texture-filter). */
     const void *hit;
     double footprint;
+    /* added by H20 for image maps' filtered lookups: the pigment's pattern -> world transform
+     * (RgPigment.xf of an RG_PIG_IMAGE pigment being evaluated), NULL = identity / unknown */
+    const Xform *pat_xf;
+#define RT_PATCTX_PAT_XF 1
 } RtPatCtx;
 
 /* slope { [point_at] V [, lo, hi] [altitude A [, alo, ahi]] } as POV's parser prepares it.
@@ -261,6 +265,10 @@ typedef struct RtNormalPattern {
     double bump_size;                   /* bump_map's bump_size: the builder passes the normal's
                                            amount in and stores what bld_bump_map leaves here
                                            back into RgNormal.amount */
+    int uv_texture;                     /* a uv_mapping wrapper made by texture { uv_mapping }: POV
+                                           turns the normal by the texture's transforms (RgNormal.xf
+                                           here: the object transforms) around the perturbation
+                                           (Warp_Normal / UnWarp_Normal); normal { uv_mapping } does not */
 } RtNormalPattern;
 
 void rt_normal_pattern_init(RtNormalPattern *np, RtPatKind kind);

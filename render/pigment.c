@@ -20,7 +20,7 @@ bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out)
             return true;
         }
         if (ctx) {
-            RtPatCtx pc;
+            RtPatCtx pc = { 0 };
             pc.has_normal = 1;
             pc.normal = ctx->normal;
             pc.ipoint = p;
@@ -28,6 +28,7 @@ bool rt_pigment(const RgPigment *pg, V3 p, const RtPigCtx *ctx, RgColor *out)
             pc.ray_dir = ctx->ray_dir;
             pc.hit = ctx->hit;
             pc.footprint = ctx->footprint;
+            pc.pat_xf = NULL;       /* rt_pigment_color_ctx sets it for image maps */
             *out = rt_pigment_color_ctx(pg, p, &pc);
         } else
             *out = rt_pigment_color_ctx(pg, p, NULL);

@@ -150,6 +150,7 @@ typedef enum RgCameraKind { RG_CAM_PERSPECTIVE, RG_CAM_ORTHOGRAPHIC } RgCameraKi
 typedef struct RgCamera {
     RgCameraKind kind;
     V3 location, direction, right, up;
+    const RgNormal *normal;     /* added by H20: camera normal {} perturbing the primary rays, or NULL */
 } RgCamera;
 
 /* ---- the scene ------------------------------------------------------------------------- */

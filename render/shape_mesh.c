@@ -3,6 +3,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <stddef.h>
+#include <sys/mman.h>
 #include "render/mesh.h"
 #include "render/shape.h"
 #include "render/scene.h"
@@ -12,28 +14,101 @@
 #define LEAF_MAX 4
 #define STACK 128
 
+/* Scratch memory for the build: big blocks are fresh mappings advised as huge pages (a 1M-face
+ * mesh needs 28 MB of prims; 4 KB page faults would cost more than binning them). */
+static void *scratch_alloc(size_t n)
+{
+    if (n < ((size_t)4 << 20)) return malloc(n);
+    void *p = mmap(NULL, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return NULL;
+#ifdef MADV_HUGEPAGE
+    madvise(p, n, MADV_HUGEPAGE);
+#endif
+    return p;
+}
+
+static void scratch_free(void *p, size_t n)
+{
+    if (!p) return;
+    if (n < ((size_t)4 << 20)) free(p);
+    else munmap(p, n);
+}
+
+/* the float next to f towards -inf / +inf (f finite) */
+static float f_next(float f, int up)
+{
+    uint32_t b;
+    memcpy(&b, &f, sizeof b);
+    if ((b & 0x7fffffffu) == 0) b = up ? 1u : 0x80000001u;       /* +-0 */
+    else if ((b >> 31) == (uint32_t)!up) b++;                      /* away from zero */
+    else b--;                                                      /* towards zero */
+    memcpy(&f, &b, sizeof f);
+    return f;
+}
+
+static float f_down(double v)
+{
+    float f = (float)v;
+    return (double)f > v ? f_next(f, 0) : f;
+}
+
+static float f_up(double v)
+{
+    float f = (float)v;
+    return (double)f < v ? f_next(f, 1) : f;
+}
+
 /* ---- construction --------------------------------------------------------------------- */
 
-/* Binned SAH over primitive boxes, partitioned by value (no index array), so every pass over a
- * node reads memory sequentially. Each node costs two passes over its faces: binning (which
- * also yields both children's face and centroid bounds, so no bounds pass) and the partition.
+/* Binned SAH over primitive boxes quantised to 16 bits over the mesh bounds (rounded outward,
+ * so every box still holds its face): 16 bytes a face, integer binning. Partitioned by value
+ * (no index array), so every pass over a node reads memory sequentially; a node costs two
+ * passes over its faces: binning (which also yields both children's bounds) and the partition.
  * The centroid is never stored: lo + hi (twice the centroid) is what the splits compare. */
-typedef struct Prim { float lo[3], hi[3]; uint32_t id; } Prim;
+typedef struct Prim { uint16_t lo[3], hi[3]; uint32_t id; } Prim;
+#define QMAX 65535
 
 typedef struct Bld {
     Prim *pr;
     RtMeshNode *nodes;
     uint32_t nnodes;
+    double org[3], top[3], inv[3], scale[3];  /* quantisation: x = org + q * inv */
 } Bld;
 
-static inline float cen(const Prim *p, int ax) { return p->lo[ax] + p->hi[ax]; }
+static inline uint32_t cen(const Prim *p, int ax) { return (uint32_t)p->lo[ax] + p->hi[ax]; }
+
+/* the coordinate of grid value q on axis a: exact at both ends, monotonic in between */
+static inline double dq(const Bld *B, int a, uint32_t q)
+{
+    if (q == 0) return B->org[a];
+    if (q >= QMAX) return B->top[a];
+    return B->org[a] + (double)q * B->inv[a];
+}
+
+/* grid values at or below / at or above x */
+static inline uint16_t q_lo(const Bld *B, int a, double x)
+{
+    double f = (x - B->org[a]) * B->scale[a];
+    uint32_t q = f <= 0 ? 0 : f >= QMAX ? QMAX : (uint32_t)f;    /* truncation: floor */
+    while (q > 0 && dq(B, a, q) > x) q--;
+    return (uint16_t)q;
+}
+
+static inline uint16_t q_hi(const Bld *B, int a, double x)
+{
+    double f = (x - B->org[a]) * B->scale[a];
+    uint32_t q = f <= 0 ? 0 : f >= QMAX ? QMAX : (uint32_t)f;
+    if (q < QMAX && (double)q < f) q++;                            /* ceil */
+    while (q < QMAX && dq(B, a, q) < x) q++;
+    return (uint16_t)q;
+}
 
 /* Partial quickselect: pr[first..first+count) split at the median centroid on axis ax. */
 static void median_split(Bld *B, int first, int count, int ax)
 {
     int lo = first, hi = first + count - 1, k = first + count / 2;
     while (lo < hi) {
-        float piv = cen(&B->pr[(lo + hi) / 2], ax);
+        uint32_t piv = cen(&B->pr[(lo + hi) / 2], ax);
         int i = lo, j = hi;
         while (i <= j) {
             while (cen(&B->pr[i], ax) < piv) i++;
@@ -46,113 +121,110 @@ static void median_split(Bld *B, int first, int count, int ax)
     }
 }
 
-static inline float fmin_(float a, float b) { return a < b ? a : b; }
-static inline float fmax_(float a, float b) { return a > b ? a : b; }
-
-/* a box: lo[3] then hi[3] */
-static inline void grow6(float *b, const float *lo, const float *hi)
+/* an integer box: lo[3] then hi[3] */
+static inline void qempty(uint32_t *b)
 {
-    b[0] = fmin_(b[0], lo[0]); b[1] = fmin_(b[1], lo[1]); b[2] = fmin_(b[2], lo[2]);
-    b[3] = fmax_(b[3], hi[0]); b[4] = fmax_(b[4], hi[1]); b[5] = fmax_(b[5], hi[2]);
+    b[0] = b[1] = b[2] = UINT32_MAX;
+    b[3] = b[4] = b[5] = 0;
 }
 
-static inline void grow_pt(float *b, float x, float y, float z)
+static inline uint32_t umin(uint32_t a, uint32_t b) { return a < b ? a : b; }
+static inline uint32_t umax(uint32_t a, uint32_t b) { return a > b ? a : b; }
+
+static inline void qgrow_prim(uint32_t *b, const Prim *p)
 {
-    b[0] = fmin_(b[0], x); b[1] = fmin_(b[1], y); b[2] = fmin_(b[2], z);
-    b[3] = fmax_(b[3], x); b[4] = fmax_(b[4], y); b[5] = fmax_(b[5], z);
+    b[0] = umin(b[0], p->lo[0]); b[1] = umin(b[1], p->lo[1]); b[2] = umin(b[2], p->lo[2]);
+    b[3] = umax(b[3], p->hi[0]); b[4] = umax(b[4], p->hi[1]); b[5] = umax(b[5], p->hi[2]);
 }
 
-static inline double area6(const float *b)
+static inline void qgrow(uint32_t *b, const uint32_t *c)
 {
-    double x = (double)b[3] - b[0], y = (double)b[4] - b[1], z = (double)b[5] - b[2];
-    if (!(x >= 0 && y >= 0 && z >= 0)) return 0.0;
+    b[0] = umin(b[0], c[0]); b[1] = umin(b[1], c[1]); b[2] = umin(b[2], c[2]);
+    b[3] = umax(b[3], c[3]); b[4] = umax(b[4], c[4]); b[5] = umax(b[5], c[5]);
+}
+
+/* half the surface area, in scene units */
+static inline double qarea(const Bld *B, const uint32_t *b)
+{
+    if (b[3] < b[0] || b[4] < b[1] || b[5] < b[2]) return 0.0;
+    double x = (b[3] - b[0]) * B->inv[0], y = (b[4] - b[1]) * B->inv[1], z = (b[5] - b[2]) * B->inv[2];
     return x * y + y * z + z * x;
 }
 
-static inline void empty6(float *b)
+/* bin of centroid c in [lo, lo + ext]: ((c - lo) * k) >> 32 with k = floor(nb 2^32 / (ext + 1))
+ * is below nb for every c in range (ext < 2^17, so the product fits in 64 bits) */
+static inline int bin_of(uint32_t c, uint32_t lo, uint64_t k)
 {
-    b[0] = b[1] = b[2] = INFINITY;
-    b[3] = b[4] = b[5] = -INFINITY;
+    return (int)(((uint64_t)(c - lo) * k) >> 32);
 }
 
-static inline int bin_of(float c, float lo, float k, int nb)
+/* bounds of pr[first..first+count) */
+static void range_bounds(const Bld *B, int first, int count, uint32_t *bb)
 {
-    int b = (int)((c - lo) * k);
-    return b < 0 ? 0 : b >= nb ? nb - 1 : b;
+    qempty(bb);
+    for (int i = first; i < first + count; i++) qgrow_prim(bb, &B->pr[i]);
 }
 
-/* bounds (faces, centroids) of pr[first..first+count) */
-static void range_bounds(const Bld *B, int first, int count, float *bb, float *cb)
-{
-    empty6(bb);
-    empty6(cb);
-    for (int i = first; i < first + count; i++) {
-        const Prim *p = &B->pr[i];
-        grow6(bb, p->lo, p->hi);
-        grow_pt(cb, cen(p, 0), cen(p, 1), cen(p, 2));
-    }
-}
+typedef struct Bin { uint32_t bb[6]; int n; } Bin;
 
-typedef struct Bin { float bb[6], cb[6]; int n; } Bin;
-
-/* node ni covers pr[first..first+count) with face bounds bb and centroid bounds cb */
-static void build(Bld *B, uint32_t ni, int first, int count, const float *bb, const float *cb,
-                  int depth)
+/* node ni covers pr[first..first+count) with (grid) bounds bb */
+static void build(Bld *B, uint32_t ni, int first, int count, const uint32_t *bb, int depth)
 {
     RtMeshNode *node = &B->nodes[ni];
-    memcpy(node->lo, bb, 3 * sizeof(float));
-    memcpy(node->hi, bb + 3, 3 * sizeof(float));
+    for (int a = 0; a < 3; a++) {
+        node->lo[a] = f_down(dq(B, a, bb[a]));
+        node->hi[a] = f_up(dq(B, a, bb[3 + a]));
+    }
     if (count <= 3) {
         node->idx = (uint32_t)first;
         node->count = (uint32_t)count;
         return;
     }
     int nb = count < NBINS ? count : NBINS;   /* small nodes: fewer bins (less set-up) */
-    /* bins on the widest centroid axis only: 3x cheaper than all three, and measured on the
-     * benchmark meshes the trees trace within 2 % of the three-axis ones */
+    /* the centroids (lo + hi) lie in [2 lo, 2 hi] of the node's bounds. Bins on the widest
+     * axis only: 3x cheaper than all three, and measured on the benchmark meshes the trees
+     * trace within 2 % of the three-axis ones */
     int ax = 0;
     double wext = -1;
     for (int a = 0; a < 3; a++) {
-        double ext = (double)cb[3 + a] - cb[a];
+        double ext = (double)(bb[3 + a] - bb[a]) * B->inv[a];
         if (ext > wext) { wext = ext; ax = a; }
     }
-    float k = wext > 0 ? (float)(nb / wext) * 0.99999f : 0.0f;
+    uint32_t clo = 2 * bb[ax], cext = 2 * (bb[3 + ax] - bb[ax]);
+    uint64_t k = cext > 0 ? ((uint64_t)nb << 32) / ((uint64_t)cext + 1) : 0;
     Bin bins[NBINS];
     int best_split = -1;
     double best_cost = HUGE_VAL;
     if (k > 0) {
-        for (int b = 0; b < nb; b++) { empty6(bins[b].bb); empty6(bins[b].cb); bins[b].n = 0; }
-        float lo = cb[ax];
+        for (int b = 0; b < nb; b++) { qempty(bins[b].bb); bins[b].n = 0; }
         for (int i = first; i < first + count; i++) {
             const Prim *p = &B->pr[i];
-            float c0 = cen(p, 0), c1 = cen(p, 1), c2 = cen(p, 2), cc[3] = {c0, c1, c2};
-            Bin *bn = &bins[bin_of(cc[ax], lo, k, nb)];
+            Bin *bn = &bins[bin_of(cen(p, ax), clo, k)];
             bn->n++;
-            grow6(bn->bb, p->lo, p->hi);
-            grow_pt(bn->cb, c0, c1, c2);
+            qgrow_prim(bn->bb, p);
         }
         double rarea[NBINS];
         int rcnt[NBINS];
-        float acc[6];
-        empty6(acc);
+        uint32_t acc[6];
+        qempty(acc);
         int c = 0;
         for (int i = nb - 1; i > 0; i--) {
-            grow6(acc, bins[i].bb, bins[i].bb + 3);
+            qgrow(acc, bins[i].bb);
             c += bins[i].n;
-            rarea[i] = area6(acc);
+            rarea[i] = qarea(B, acc);
             rcnt[i] = c;
         }
-        empty6(acc);
+        qempty(acc);
         c = 0;
         for (int i = 0; i < nb - 1; i++) {
-            grow6(acc, bins[i].bb, bins[i].bb + 3);
+            qgrow(acc, bins[i].bb);
             c += bins[i].n;
             if (c == 0 || rcnt[i + 1] == 0) continue;
-            double cost = area6(acc) * c + rarea[i + 1] * rcnt[i + 1];
+            double cost = qarea(B, acc) * c + rarea[i + 1] * rcnt[i + 1];
             if (cost < best_cost) { best_cost = cost; best_split = i; }
         }
     }
-    double area = area6(bb);
+    double area = qarea(B, bb);
     double split_cost = area > 0 ? 0.3 + best_cost / area : HUGE_VAL;
     if (count <= LEAF_MAX && (best_split < 0 || (double)count <= split_cost)) {
         node->idx = (uint32_t)first;
@@ -160,49 +232,30 @@ static void build(Bld *B, uint32_t ni, int first, int count, const float *bb, co
         return;
     }
     int mid;
-    float lbb[6], lcb[6], rbb[6], rcb[6];
+    uint32_t lbb[6], rbb[6];
     if (best_split < 0 || depth > 60) {
         median_split(B, first, count, ax);
         mid = first + count / 2;
-        range_bounds(B, first, mid - first, lbb, lcb);
-        range_bounds(B, mid, first + count - mid, rbb, rcb);
+        range_bounds(B, first, mid - first, lbb);
+        range_bounds(B, mid, first + count - mid, rbb);
     } else {
         int i = first, j = first + count - 1;
-        float lo = cb[ax];
         while (i <= j) {
-            if (bin_of(cen(&B->pr[i], ax), lo, k, nb) <= best_split) i++;
+            if (bin_of(cen(&B->pr[i], ax), clo, k) <= best_split) i++;
             else { Prim t = B->pr[i]; B->pr[i] = B->pr[j]; B->pr[j] = t; j--; }
         }
         mid = i;
-        empty6(lbb); empty6(lcb); empty6(rbb); empty6(rcb);
-        for (int b = 0; b < nb; b++) {
-            const Bin *bn = &bins[b];
-            if (!bn->n) continue;
-            float *tb = b <= best_split ? lbb : rbb, *tc = b <= best_split ? lcb : rcb;
-            grow6(tb, bn->bb, bn->bb + 3);
-            grow6(tc, bn->cb, bn->cb + 3);
-        }
+        qempty(lbb);
+        qempty(rbb);
+        for (int b = 0; b < nb; b++)
+            if (bins[b].n) qgrow(b <= best_split ? lbb : rbb, bins[b].bb);
     }
     uint32_t left = B->nnodes;
     B->nnodes += 2;
     node->idx = left;
     node->count = 0;
-    build(B, left, first, mid - first, lbb, lcb, depth + 1);
-    build(B, left + 1, mid, first + count - mid, rbb, rcb, depth + 1);
-}
-
-static float f_down(double v)
-{
-    float f = (float)v;
-    if ((double)f > v) f = nextafterf(f, -INFINITY);
-    return f;
-}
-
-static float f_up(double v)
-{
-    float f = (float)v;
-    if ((double)f < v) f = nextafterf(f, INFINITY);
-    return f;
+    build(B, left, first, mid - first, lbb, depth + 1);
+    build(B, left + 1, mid, first + count - mid, rbb, depth + 1);
 }
 
 bool rt_mesh_face_degenerate(const float *a, const float *b, const float *c)
@@ -215,6 +268,13 @@ bool rt_mesh_face_degenerate(const float *a, const float *b, const float *c)
     return nx == 0.0 && ny == 0.0 && nz == 0.0;
 }
 
+/* new[i] = old[ids[i]] for an n-face index array, through scratch of n entries */
+static void gather3(uint32_t (*a)[3], const uint32_t *ids, uint32_t (*tmp)[3], uint32_t n)
+{
+    for (uint32_t i = 0; i < n; i++) memcpy(tmp[i], a[ids[i]], sizeof tmp[i]);
+    memcpy(a, tmp, (size_t)n * sizeof *tmp);
+}
+
 int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
 {
     uint32_t n = m->nf;
@@ -224,56 +284,59 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     m->hi = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL);
     if (n == 0) return 0;
     Bld B;
-    B.pr = malloc((size_t)n * sizeof *B.pr);
+    size_t prsize = (size_t)n * sizeof *B.pr;
+    B.pr = scratch_alloc(prsize);
     /* nodes go straight into long-lived memory: a big arena block is a fresh mapping, so the
      * unused tail of the 2n + 2 worst case is never touched (no copy, no extra RSS) */
     B.nodes = alloc(ctx, (size_t)(2 * n + 2) * sizeof *B.nodes);
     if (!B.pr || !B.nodes) goto oom;
+    float rlo[3] = {INFINITY, INFINITY, INFINITY}, rhi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++) {
+            const float *p = m->v[m->f[i][c]];
+            for (int a = 0; a < 3; a++) {
+                rlo[a] = p[a] < rlo[a] ? p[a] : rlo[a];
+                rhi[a] = p[a] > rhi[a] ? p[a] : rhi[a];
+            }
+        }
+    for (int a = 0; a < 3; a++) {
+        double ext = (double)rhi[a] - rlo[a];
+        B.org[a] = rlo[a];
+        B.top[a] = rhi[a];
+        B.inv[a] = ext / QMAX;
+        B.scale[a] = ext > 0 ? QMAX / ext : 0.0;
+    }
     for (uint32_t i = 0; i < n; i++) {
         const float *a = m->v[m->f[i][0]], *b = m->v[m->f[i][1]], *c = m->v[m->f[i][2]];
         for (int k = 0; k < 3; k++) {
             float lo = a[k] < b[k] ? a[k] : b[k], hi = a[k] > b[k] ? a[k] : b[k];
             if (c[k] < lo) lo = c[k];
             if (c[k] > hi) hi = c[k];
-            B.pr[i].lo[k] = lo;
-            B.pr[i].hi[k] = hi;
+            B.pr[i].lo[k] = q_lo(&B, k, lo);
+            B.pr[i].hi[k] = q_hi(&B, k, hi);
         }
         B.pr[i].id = i;
     }
     memset(&B.nodes[1], 0, sizeof B.nodes[1]);
     B.nnodes = 2;
-    float bb[6], cb[6];
-    range_bounds(&B, 0, (int)n, bb, cb);
-    build(&B, 0, 0, (int)n, bb, cb, 0);
-    /* faces into leaf order (so no index indirection while tracing), in place: the permutation
-     * is walked cycle by cycle, marking done entries in pr[].id */
-    for (uint32_t i = 0; i < n; i++) {
-        if (B.pr[i].id == UINT32_MAX) continue;
-        if (B.pr[i].id == i) { B.pr[i].id = UINT32_MAX; continue; }
-        uint32_t f0[3], n0[3] = {0, 0, 0}, u0[3] = {0, 0, 0};
-        int of = m->fn && m->fn != m->f, ou = m->fuv && m->fuv != m->f;
-        memcpy(f0, m->f[i], sizeof f0);
-        if (of) memcpy(n0, m->fn[i], sizeof n0);
-        if (ou) memcpy(u0, m->fuv[i], sizeof u0);
-        uint32_t j = i;
-        for (;;) {                       /* slot j receives face pr[j].id */
-            uint32_t src = B.pr[j].id;
-            B.pr[j].id = UINT32_MAX;
-            if (src == i) {
-                memcpy(m->f[j], f0, sizeof f0);
-                if (of) memcpy(m->fn[j], n0, sizeof n0);
-                if (ou) memcpy(m->fuv[j], u0, sizeof u0);
-                break;
-            }
-            memcpy(m->f[j], m->f[src], sizeof f0);
-            if (of) memcpy(m->fn[j], m->fn[src], sizeof n0);
-            if (ou) memcpy(m->fuv[j], m->fuv[src], sizeof u0);
-            j = src;
-        }
+    uint32_t bb[6];
+    range_bounds(&B, 0, (int)n, bb);
+    build(&B, 0, 0, (int)n, bb, 0);
+    /* faces into leaf order (so no index indirection while tracing), without extra memory:
+     * the ids are packed into the front of the prim array (entry i is written before prim
+     * i's id is read... and never over a later prim), its other 12 bytes a face serve as the
+     * scratch each index array is gathered through */
+    {
+        uint32_t *ids = (uint32_t *)(void *)B.pr;
+        for (uint32_t i = 0; i < n; i++) ids[i] = B.pr[i].id;
+        uint32_t (*tmp)[3] = (uint32_t (*)[3])(void *)(ids + n);
+        if (m->fuv && m->fuv != m->f) gather3(m->fuv, ids, tmp, n);
+        if (m->fn && m->fn != m->f) gather3(m->fn, ids, tmp, n);
+        gather3(m->f, ids, tmp, n);
     }
     m->nodes = B.nodes;
     m->nnodes = B.nnodes;
-    free(B.pr);
+    scratch_free(B.pr, prsize);
     for (uint32_t i = 0; i < m->nnodes; i++) {      /* round the float bounds outward */
         RtMeshNode *nd = &m->nodes[i];
         for (int k = 0; k < 3; k++) {
@@ -286,7 +349,7 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     m->hi = v3(m->nodes[0].hi[0], m->nodes[0].hi[1], m->nodes[0].hi[2]);
     return 0;
 oom:
-    free(B.pr);
+    scratch_free(B.pr, prsize);
     return -1;
 }
 

@@ -1,5 +1,7 @@
 /* texfilter.c — texture filtering helpers: the pixel footprint on the surface, uv derivatives, lookups through img_texture. */
 #include "render/texfilter.h"
+#include "render/accel.h"
+#include "render/image_map.h"
 
 #include <math.h>
 
@@ -32,6 +34,35 @@ bool rt_footprint_axes(const RtPatCtx *ctx, const Xform *xf, V3 *a, V3 *b)
 static double fold(double x)
 {
     return x - floor(x + 0.5);          /* into [-0.5, 0.5) */
+}
+
+/* <du, dv, 0> of the hit's uv across world vector w (central difference). */
+static bool hit_uv_step(const RtHit *hit, V3 w, V3 *out)
+{
+    RtHit h0 = *hit, h1 = *hit;
+    double u0, v0, u1, v1;
+    h0.p = v3_madd(hit->p, w, -0.5);
+    h1.p = v3_madd(hit->p, w, 0.5);
+    if (!rt_hit_uv(&h0, &u0, &v0) || !rt_hit_uv(&h1, &u1, &v1))
+        return false;
+    *out = v3(fold(u1 - u0), fold(v1 - v0), 0.0);
+    return true;
+}
+
+bool rt_footprint_axes_uv(const RtPatCtx *ctx, const Xform *xf, V3 *a, V3 *b)
+{
+    V3 wa, wb, zero = {0, 0, 0};
+    if (!ctx || !ctx->hit || !rt_footprint_axes(ctx, NULL, &wa, &wb))
+        return false;
+    if (!hit_uv_step(ctx->hit, wa, a) || !hit_uv_step(ctx->hit, wb, b)) {
+        *a = *b = zero;
+        return false;
+    }
+    if (xf) {
+        *a = xf_inv_dir(xf, *a);
+        *b = xf_inv_dir(xf, *b);
+    }
+    return true;
 }
 
 /* Central difference of the map along half of v either side of p; false when either end has

@@ -23,6 +23,14 @@
 #define RT_FOOTPRINT_MAX_STRETCH 1000.0
 bool rt_footprint_axes(const RtPatCtx *ctx, const Xform *xf, V3 *a, V3 *b);
 
+/* The same footprint for a uv-mapped pigment (its pattern point is the hit's <u, v, 0>): the
+ * world axes are carried into uv space by differences of the hit's uv (rt_hit_uv at the hit
+ * point moved half an axis either way; the hit's part, a box face or a mesh triangle, is kept,
+ * and a jump of more than half the uv square is taken as a seam and folded back), giving
+ * *a = <du, dv, 0> along the first axis, *b along the second; then through xf's inverse as
+ * above. False, both zero, when there is nothing to filter or the hit has no uv. */
+bool rt_footprint_axes_uv(const RtPatCtx *ctx, const Xform *xf, V3 *a, V3 *b);
+
 /* A map from pattern space to image coordinates (u to the right, v up, one image per unit, as
  * POV-Ray's map types compute them before they wrap or clip). False where it has none. */
 typedef bool (*RtUvFn)(const void *self, V3 p, double *u, double *v);

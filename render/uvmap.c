@@ -94,8 +94,10 @@ bool rt_hit_uv(const void *hitp, double *u, double *v)
     V3 lp = hit->obj->xf ? xf_inv_point(hit->obj->xf, hit->p) : hit->p;
     if (rt_object_uv(hit->obj, hit->sub, lp, u, v))
         return true;
-    /* Shapes without a uv mapping: POV-Ray's ObjectBase::UVCoord, the hit point's x and y. */
+    /* Shapes without a uv mapping (plane, cylinder, cone, disc, quadric, triangles, polygon):
+     * POV-Ray's ObjectBase::UVCoord, the world-space hit point's x and y (measured: a plane
+     * with uv_mapping checker shows stripes across world x). */
     *u = hit->p.x;
     *v = hit->p.y;
-    return false;
+    return true;
 }

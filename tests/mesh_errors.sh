@@ -95,5 +95,14 @@ check uv_mesh_ok ok "" \
 check uv_mesh_nonfinite error "error: mesh triangle uv vector has a non-finite coordinate (NaN or infinity)" \
  'mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> uv_vectors <0,0>, <1e308*10,0>, <0,1> } }'
 
+# packed literal runs (A_NUMLIST) read through the evaluator's cursor when the block also holds a
+# directive: values and error locations as in the fast path
+check packed_slow_index error "$tmp/packed_slow_index.pov:2:84: error: Mesh face index out of range: 5 (vertex_vectors has 3)" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 2, <0,1,2>, <0,1,5> #declare Q = 1; } }'
+check packed_slow_ok ok "" \
+ 'mesh2 { vertex_vectors { 3, <0,0,0>, #declare A = <1,0,0>; A, <0,1,0> } face_indices { 1, <0,1,2> } pigment { rgb 1 } }'
+check packed_short error "error: vertex_vectors: 4 vectors announced but only 3 given" \
+ 'mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0> #declare Q = 1; } face_indices { 1, <0,1,2> } }'
+
 echo "mesh_errors: $((n - fails)) of $n passed"
 [ $fails -eq 0 ]

@@ -203,14 +203,14 @@ static void test_slope_aoi(void **state)
     rt_pattern_init(&p, RT_PAT_SLOPE);
     assert_int_equal(rt_pattern_slope_setup(&p, v3(0, 2, 0), 0, 0, v3(0, 0, 0), 0, 0, 0), 0);
     NEAR(p.slope_len, 1.0);
-    RtPatCtx c = { 1, v3(0, 0, -1), v3(0, 0, 0), 0, v3(0, 0, 0) };
+    RtPatCtx c = { 1, v3(0, 0, -1), v3(0, 0, 0), 0, v3(0, 0, 0), NULL, 0, NULL };
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &c), 0.5);            /* vertical wall */
     c.normal = v3(0, 1, 0);
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &c), 1.0 - RT_PAT_EPSILON);  /* flat top */
     assert_true(rt_pattern_eval(&p, v3(0, 0, 0)) == 0.0);           /* no normal: 0 */
     assert_int_equal(rt_pattern_slope_setup(&p, v3(0, 0, 0), 0, 0, v3(0, 0, 0), 0, 0, 0), -1);
     rt_pattern_init(&p, RT_PAT_AOI);
-    RtPatCtx r = { 1, v3(0, 0, -1), v3(0, 0, 0), 1, v3(0, 0, 1) };
+    RtPatCtx r = { 1, v3(0, 0, -1), v3(0, 0, 0), 1, v3(0, 0, 1), NULL, 0, NULL };
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &r), 1.0);
 }
 

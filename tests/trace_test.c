@@ -10,6 +10,7 @@
 #include "render/render.h"
 #include "render/trace.h"
 #include "render/pattern.h"
+#include "render/raytree.h"
 
 /* ---- building scenes by hand (what the evaluator will produce) ----------------------------- */
 
@@ -442,6 +443,20 @@ static void build(Built *b, const char *name)
         ob[n++] = plane(v3(0, 1, 0), -2.5, tex(grey, f));
         ob[n++] = plane(v3(0, 0, -1), -4, tex(blue, f));
         ob[n++] = sphere(v3(-1, 0.5, 3), 0.5, tex(red, f));
+    } else if (!strcmp(name, "tir")) {
+        /* the camera at z = -1 inside a dense ball (radius 2, ior 2.5, rgbt 0.95) with a wide
+         * view (right 4*x up 3*y): rays toward the image's sides meet the surface beyond the
+         * critical angle (asin 0.4) */
+        RgFinish g = f;
+        g.ambient = col(0, 0, 0, 0, 0);
+        g.diffuse = 0;
+        s->camera.location = v3(0, 0, -1);
+        s->camera.right = v3(4, 0, 0);
+        s->camera.up = v3(0, 3, 0);
+        RgObject *sp = sphere(v3(0, 0, 0), 2, tex(col(1, 1, 1, 0, 0.95), g));
+        sp->interior = interior(2.5);
+        ob[n++] = sp;
+        ob[n++] = plane(v3(0, 1, 0), -2.5, tex(grey, f));
     } else {
         fail_msg("unknown scene %s", name);
     }
@@ -758,6 +773,315 @@ static void test_adc_and_levels(void **state)
     assert_true(d.reflected_rays < c.reflected_rays);
 }
 
+
+/* ---- the ray tree (render/raytree.h) --------------------------------------------------------- */
+
+/* The first child ray of node i of the given kind, or -1. */
+static int child_ray(const RtRecorder *r, int i, RtRecKind kind)
+{
+    for (int c = r->nodes[i].first; c >= 0; c = r->nodes[c].next)
+        if (r->nodes[c].is_ray && r->nodes[c].kind == kind)
+            return c;
+    return -1;
+}
+
+static void assert_v3_near(V3 a, V3 b, double eps)
+{
+    if (!(fabs(a.x - b.x) < eps && fabs(a.y - b.y) < eps && fabs(a.z - b.z) < eps))
+        fail_msg("<%.12g, %.12g, %.12g> != <%.12g, %.12g, %.12g>", a.x, a.y, a.z, b.x, b.y, b.z);
+}
+
+/* Snell's law by hand: d (unit) meets a surface of unit normal n (pointing against d) going
+ * from index n1 to n2; returns false on total internal reflection. */
+static bool snell(V3 d, V3 n, double n1, double n2, V3 *out)
+{
+    double eta = n1 / n2, ci = -v3_dot(d, n);
+    double k = 1.0 - eta * eta * (1.0 - ci * ci);
+    if (k < 0.0)
+        return false;
+    *out = v3_add(v3_scale(d, eta), v3_scale(n, eta * ci - sqrt(k)));
+    return true;
+}
+
+static V3 mirror(V3 d, V3 n)
+{
+    return v3_sub(d, v3_scale(n, 2.0 * v3_dot(d, n)));
+}
+
+/* Tracing one pixel with the recorder gives the very pixel rt_render writes, for every pixel. */
+static void test_trace_pixel_same_as_render(void **state)
+{
+    (void)state;
+    const char *names[] = {"s1", "s5", "s6", "s10", "s15", "s16", "s17", "s20", "s21", "s23",
+                           "s24", "s26", "s29", "s30", "s31", "tir"};
+    RtRecorder *rec = rt_rec_new();
+    assert_non_null(rec);
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        Built b;
+        build(&b, names[k]);
+        b.o.width = 32;
+        b.o.height = 24;
+        float *px = render(&b, NULL);
+        for (int y = 0; y < 24; y++)
+            for (int x = 0; x < 32; x++) {
+                assert_int_equal(rt_trace_pixel(&b.s, &b.o, x, y, rec), 0);
+                const float *e = px + 4 * (y * 32 + x);
+                for (int c = 0; c < 4; c++)
+                    if (rec->rgba[c] != e[c])
+                        fail_msg("%s pixel %d,%d channel %d: traced %.9g, rendered %.9g", names[k], x,
+                                 y, c, rec->rgba[c], e[c]);
+            }
+        assert_int_equal(rt_trace_pixel(&b.s, &b.o, 32, 0, rec), -1);
+        free(px);
+        pool_free();
+    }
+    rt_rec_free(rec);
+}
+
+/* The terms that add to a ray's colour add up to it (no texture maps in these scenes). */
+static void check_sums(const RtRecorder *r)
+{
+    for (int i = 0; i < r->n; i++) {
+        const RtRecNode *nd = &r->nodes[i];
+        if (!nd->is_ray || nd->kind == RT_REC_SHADOW || nd->end != RT_END_HIT)
+            continue;
+        RtRGB sum = rgb1(0);
+        for (int c = nd->first; c >= 0; c = r->nodes[c].next)
+            if (!r->nodes[c].is_ray && r->nodes[c].term < RT_T__SUM)
+                sum = rgb_add(sum, r->nodes[c].value);
+        if (!(fabs(sum.r - nd->colour.r) < 1e-9 && fabs(sum.g - nd->colour.g) < 1e-9 &&
+              fabs(sum.b - nd->colour.b) < 1e-9))
+            fail_msg("ray %d: terms sum to <%g, %g, %g>, colour <%g, %g, %g>", i, sum.r, sum.g,
+                     sum.b, nd->colour.r, nd->colour.g, nd->colour.b);
+    }
+}
+
+/* s6: the glass ball (ior 1.5, radius 1 at the origin) seen from <0,0,-5>: both refractions
+ * of the camera ray through it follow Snell's law, computed here from the hit points. */
+static void test_trace_glass_snell(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "s6");
+    RtRecorder *rec = rt_rec_new();
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 40, 20, rec), 0);
+    const RtRecNode *cam = &rec->nodes[0];
+    assert_true(cam->is_ray);
+    assert_int_equal(cam->kind, RT_REC_CAMERA);
+    assert_int_equal(cam->level, 1);
+    assert_int_equal(cam->end, RT_END_HIT);
+    assert_ptr_equal(cam->obj, b.objs[0]);
+    /* the camera ray through pixel centre (40.5, 20.5) */
+    V3 d = v3_norm(v3(1.33 * (40.5 / 64 - 0.5), 0.5 - 20.5 / 48, 1));
+    assert_v3_near(cam->d, d, 1e-12);
+    /* its hit on the unit sphere: |o + t d| = 1 */
+    V3 o = v3(0, 0, -5);
+    double bq = v3_dot(o, d), t = -bq - sqrt(bq * bq - (v3_dot(o, o) - 1));
+    assert_true(fabs(cam->t - t) < 1e-9);
+    V3 p = v3_add(o, v3_scale(d, t));
+    assert_v3_near(cam->p, p, 1e-9);
+    assert_v3_near(cam->n, p, 1e-9);            /* the outward normal faces the ray */
+    assert_false(cam->leaving);
+    /* into the glass: air 1 -> 1.5 */
+    int in = child_ray(rec, 0, RT_REC_REFRACTED);
+    assert_true(in > 0);
+    V3 e;
+    assert_true(snell(d, p, 1.0, 1.5, &e));
+    assert_v3_near(rec->nodes[in].d, e, 1e-9);
+    assert_int_equal(rec->nodes[in].level, 2);
+    assert_true(fabs(rec->nodes[in].weight - 0.9) < 1e-12);    /* transmit 0.9 */
+    /* out of it at the far side: 1.5 -> 1, the normal there pointing inward (toward the ray) */
+    const RtRecNode *r2 = &rec->nodes[in];
+    assert_true(r2->leaving);
+    assert_ptr_equal(r2->obj, b.objs[0]);
+    double t2 = -2.0 * v3_dot(p, e);           /* chord of the unit sphere from p along e */
+    assert_true(fabs(r2->t - t2) < 1e-9);
+    V3 q = v3_add(p, v3_scale(e, t2));
+    assert_v3_near(r2->n, v3_neg(q), 1e-9);
+    int out = child_ray(rec, in, RT_REC_REFRACTED);
+    assert_true(out > 0);
+    V3 e2;
+    assert_true(snell(e, v3_neg(q), 1.5, 1.0, &e2));
+    assert_v3_near(rec->nodes[out].d, e2, 1e-9);
+    /* the inner reflection at the far side (the ball has phong but no reflection: none) and
+     * the refracted ray lands on the back wall (plane -z, -3: z = 3) */
+    assert_int_equal(rec->nodes[out].end, RT_END_HIT);
+    assert_ptr_equal(rec->nodes[out].obj, b.objs[2]);
+    assert_true(fabs(rec->nodes[out].p.z - 3.0) < 1e-9);
+    check_sums(rec);
+    rt_rec_free(rec);
+    pool_free();
+}
+
+/* tir: from inside the dense ball, a ray toward the image's left edge meets the surface past
+ * the critical angle: a total internal reflection ray, mirrored about the normal, and no
+ * refracted one. */
+static void test_trace_tir(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "tir");
+    RtRecorder *rec = rt_rec_new();
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 0, 24, rec), 0);
+    const RtRecNode *cam = &rec->nodes[0];
+    V3 d = v3_norm(v3(4 * (0.5 / 64 - 0.5), 3 * (0.5 - 24.5 / 48), 1));
+    assert_v3_near(cam->d, d, 1e-12);
+    assert_ptr_equal(cam->obj, b.objs[0]);
+    assert_true(cam->leaving);
+    /* the hit on the radius-2 sphere from <0,0,-1> */
+    V3 o = v3(0, 0, -1);
+    double bq = v3_dot(o, d), t = -bq + sqrt(bq * bq - (v3_dot(o, o) - 4));
+    V3 p = v3_add(o, v3_scale(d, t));
+    assert_v3_near(cam->p, p, 1e-9);
+    V3 n = v3_scale(p, -0.5);                  /* toward the ray */
+    assert_v3_near(cam->n, n, 1e-9);
+    double sin_i = sqrt(1.0 - v3_dot(d, n) * v3_dot(d, n));
+    assert_true(sin_i * 2.5 > 1.0);            /* past the critical angle */
+    V3 e;
+    assert_false(snell(d, n, 2.5, 1.0, &e));
+    assert_int_equal(child_ray(rec, 0, RT_REC_REFRACTED), -1);
+    int tr = child_ray(rec, 0, RT_REC_TIR);
+    assert_true(tr > 0);
+    assert_v3_near(rec->nodes[tr].d, mirror(d, n), 1e-9);
+    assert_v3_near(rec->nodes[tr].o, p, 1e-12);
+    /* its term */
+    int found = 0;
+    for (int c = cam->first; c >= 0; c = rec->nodes[c].next)
+        if (!rec->nodes[c].is_ray && rec->nodes[c].term == RT_T_TIR)
+            found = 1;
+    assert_true(found);
+    /* a ray toward the middle leaves the ball: refracted, no TIR */
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 32, 24, rec), 0);
+    assert_true(child_ray(rec, 0, RT_REC_REFRACTED) > 0);
+    assert_int_equal(child_ray(rec, 0, RT_REC_TIR), -1);
+    check_sums(rec);
+    rt_rec_free(rec);
+    pool_free();
+}
+
+/* s5: the mirror ball (reflection 0.5): the reflected ray mirrors the camera ray about the
+ * normal and carries half its weight; its term adds 0.5 times its colour. */
+static void test_trace_mirror(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "s5");
+    RtRecorder *rec = rt_rec_new();
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 36, 28, rec), 0);
+    const RtRecNode *cam = &rec->nodes[0];
+    assert_ptr_equal(cam->obj, b.objs[0]);
+    V3 n = cam->p;                              /* unit sphere at the origin */
+    assert_v3_near(cam->n, n, 1e-9);
+    int rf = child_ray(rec, 0, RT_REC_REFLECTED);
+    assert_true(rf > 0);
+    assert_v3_near(rec->nodes[rf].d, mirror(cam->d, n), 1e-12);
+    assert_true(fabs(rec->nodes[rf].weight - 0.5) < 1e-12);
+    assert_int_equal(rec->nodes[rf].level, 2);
+    const RtRecNode *term = NULL;
+    for (int c = cam->first; c >= 0; c = rec->nodes[c].next)
+        if (!rec->nodes[c].is_ray && rec->nodes[c].term == RT_T_REFLECTION)
+            term = &rec->nodes[c];
+    assert_non_null(term);
+    assert_true(term->weight3.r == 0.5 && term->weight3.g == 0.5 && term->weight3.b == 0.5);
+    assert_true(fabs(term->value.r - 0.5 * rec->nodes[rf].colour.r) < 1e-15);
+    check_sums(rec);
+    rt_rec_free(rec);
+    pool_free();
+}
+
+/* s1: the floor point <-1,-1,1> lies in the ball's shadow (light <5,5,-5> through the centre):
+ * its shadow ray is blocked by the ball; a floor point in the open gets the light. */
+static void test_trace_shadow(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "s1");
+    RtRecorder *rec = rt_rec_new();
+    /* <-1,-1,1> seen from <0,0,-5>: direction ~ <-1/6,-1/6,1>, sx = -1/(6*1.33), sy = -1/6 */
+    int px = (int)((-1.0 / (6 * 1.33) + 0.5) * 64), py = (int)((0.5 + 1.0 / 6) * 48);
+    assert_int_equal(px, 23);
+    assert_int_equal(py, 32);
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, px, py, rec), 0);
+    const RtRecNode *cam = &rec->nodes[0];
+    assert_ptr_equal(cam->obj, b.objs[1]);      /* the floor */
+    int sh = child_ray(rec, 0, RT_REC_SHADOW);
+    assert_true(sh > 0);
+    const RtRecNode *s = &rec->nodes[sh];
+    assert_int_equal(s->light, 1);
+    assert_int_equal(s->end, RT_END_BLOCKED);
+    assert_ptr_equal(s->obj, b.objs[0]);        /* by the ball */
+    assert_true(s->blocker_t > 0 && s->blocker_t < s->t);
+    assert_v3_near(s->d, v3_norm(v3_sub(v3(5, 5, -5), cam->p)), 1e-12);
+    assert_true(rgb_is_zero(s->colour));
+    /* no diffuse term for that light then: only ambient */
+    for (int c = cam->first; c >= 0; c = rec->nodes[c].next)
+        if (!rec->nodes[c].is_ray)
+            assert_true(rec->nodes[c].term == RT_T_AMBIENT || rec->nodes[c].term == RT_T_PIGMENT);
+    /* the image's bottom-right floor corner is lit */
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 60, 46, rec), 0);
+    sh = child_ray(rec, 0, RT_REC_SHADOW);
+    assert_true(sh > 0);
+    assert_int_equal(rec->nodes[sh].end, RT_END_LIGHT_CLEAR);
+    check_sums(rec);
+    rt_rec_free(rec);
+    pool_free();
+}
+
+/* s20 (two mirrors, max_trace_level 3) and s34 (adc_bailout 0.1): why branches end. */
+static void test_trace_ends(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "s20");
+    RtRecorder *rec = rt_rec_new();
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 5, 5, rec), 0);
+    int i = 0, depth = 1;
+    while ((i = child_ray(rec, i, RT_REC_REFLECTED)) > 0 && rec->nodes[i].end != RT_END_MAX_LEVEL)
+        depth++;
+    assert_true(i > 0);
+    assert_int_equal(rec->nodes[i].level, 4);
+    assert_int_equal(depth, 3);
+    check_sums(rec);
+    pool_free();
+    build(&b, "s34");
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 5, 5, rec), 0);
+    i = 0;
+    while ((i = child_ray(rec, i, RT_REC_REFLECTED)) > 0 && rec->nodes[i].end == RT_END_HIT)
+        ;
+    assert_true(i > 0);
+    assert_int_equal(rec->nodes[i].end, RT_END_ADC);
+    assert_true(rec->nodes[i].weight < 0.1);
+    /* a small recorder keeps what fits and counts the rest */
+    rec->limit = 5;
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 5, 5, rec), 0);
+    assert_int_equal(rec->n, 5);
+    assert_true(rec->dropped > 0);
+    assert_int_equal(rec->cur, -1);
+    rt_rec_free(rec);
+    pool_free();
+}
+
+/* --texture-filter: the footprint grows with the distance travelled (through reflections). */
+static void test_trace_footprint(void **state)
+{
+    (void)state;
+    Built b;
+    build(&b, "s5");
+    b.o.texture_filter = 1;
+    RtRecorder *rec = rt_rec_new();
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 36, 28, rec), 0);
+    const RtRecNode *cam = &rec->nodes[0];
+    double ang = 1.33 / 64;                     /* |right| / width / |direction| */
+    assert_true(fabs(cam->footprint - cam->t * ang) < 1e-12);
+    int rf = child_ray(rec, 0, RT_REC_REFLECTED);
+    assert_true(rf > 0 && rec->nodes[rf].end == RT_END_HIT);
+    assert_true(fabs(rec->nodes[rf].footprint - (cam->t + rec->nodes[rf].t) * ang) < 1e-9);
+    b.o.texture_filter = 0;
+    assert_int_equal(rt_trace_pixel(&b.s, &b.o, 36, 28, rec), 0);
+    assert_true(rec->nodes[0].footprint == 0.0);
+    rt_rec_free(rec);
+    pool_free();
+}
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -772,6 +1096,13 @@ int main(void)
         cmocka_unit_test(test_alpha),
         cmocka_unit_test(test_cancel),
         cmocka_unit_test(test_adc_and_levels),
+        cmocka_unit_test(test_trace_pixel_same_as_render),
+        cmocka_unit_test(test_trace_glass_snell),
+        cmocka_unit_test(test_trace_tir),
+        cmocka_unit_test(test_trace_mirror),
+        cmocka_unit_test(test_trace_shadow),
+        cmocka_unit_test(test_trace_ends),
+        cmocka_unit_test(test_trace_footprint),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -51,6 +51,41 @@ def tga(path, w, h, rows, alpha=False):
             data += bytes([px[2], px[1], px[0]] + ([px[3]] if alpha else []))
     open(path, "wb").write(hdr + data)
 
+def gif(path, w, h, idx, plte, trans=None):
+    """8-bit GIF89a, global colour table, LZW with a clear code every 200 codes (9-bit codes)."""
+    pal = list(plte) + [(0, 0, 0)] * (256 - len(plte))
+    out = b"GIF89a" + struct.pack("<HHBBB", w, h, 0xF7, 0, 0)
+    out += b"".join(bytes(c) for c in pal)
+    if trans is not None:
+        out += b"\x21\xf9\x04" + bytes([1, 0, 0, trans, 0])
+    out += b"\x2c" + struct.pack("<HHHHB", 0, 0, w, h, 0)
+    clear, end = 256, 257
+    codes = [clear]
+    n = 0
+    for row in idx:
+        for v in row:
+            codes.append(v)
+            n += 1
+            if n % 200 == 0:
+                codes.append(clear)
+    codes.append(end)
+    bits, nbits, data = 0, 0, bytearray()
+    for c in codes:                      # no string table used: every code is one pixel, 9 bits
+        bits |= c << nbits
+        nbits += 9
+        while nbits >= 8:
+            data.append(bits & 255)
+            bits >>= 8
+            nbits -= 8
+    if nbits:
+        data.append(bits & 255)
+    out += bytes([8])
+    for i in range(0, len(data), 255):
+        blk = data[i:i + 255]
+        out += bytes([len(blk)]) + bytes(blk)
+    out += b"\x00\x3b"
+    open(path, "wb").write(out)
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
     W, H = 8, 6
@@ -94,6 +129,7 @@ def main():
     idx = [[(x // 2 + y // 2 * 2) % 6 for x in range(W)] for y in range(H)]
     png(os.path.join(out, "pal.png"), W, H, 3, idx, depth=4, plte=plte)
     png(os.path.join(out, "pal_trns.png"), W, H, 3, idx, depth=4, plte=plte, trns=[255, 255, 96])
+    gif(os.path.join(out, "pal.gif"), W, H, idx, plte)
     # material_map index image: 3 regions by index
     mm = [[(0 if x < 3 else 1 if x < 6 else 2) if y < 4 else 1 for x in range(W)] for y in range(H)]
     png(os.path.join(out, "matmap.png"), W, H, 3, mm, depth=8, plte=[(0, 0, 0), (128, 128, 128), (255, 255, 255)])
