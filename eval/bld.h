@@ -175,5 +175,9 @@ void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat);
  * ... }` does (pigments and normals wrapped, texture maps evaluated at <u, v, 0>). For the
  * object-level `uv_mapping` modifier. */
 RgTexture *bld_uv_map_texture(Ev *ev, const RgTexture *t);
+/* End of a texture body with a texture_map / list given in it: rewrites the patterns of its
+ * textures so that they see the map's transformed and warped point, as POV-Ray evaluates them
+ * (after: the transforms given in the body after the entries, already composed into them). */
+void bld_texmap_push_point(Ev *ev, RgTexture *t, const Xform *after);
 
 #endif

@@ -406,10 +406,14 @@ RgTexture *bld_texture_body(Ev *ev, EvCursor *cp)
     else t = bld_tex_copy_layer(ev, bld_default_texture(ev));
     const Ast *it;
     Xform xf;
+    Xform after;                /* transforms given after this body's texture_map entries */
+    xf_identity(&after);
+    int entries = 0;            /* texture_map / list entries given in this body */
     while ((it = ev_next(ev, &c))) {
         if (bld_xform_item(ev, &c, it, &xf)) {
             t = bld_xf_texture(ev, t, &xf);
             owned = 0;
+            if (entries) xf_compose(&after, &after, &xf);
             continue;
         }
         if (it->kind == A_BLOCK && !t->tmap) {
@@ -420,11 +424,26 @@ RgTexture *bld_texture_body(Ev *ev, EvCursor *cp)
             default: break;
             }
         }
-        if (bld_texture_pattern_item(ev, &c, it, t, &owned)) continue;
+        if (bld_texture_pattern_item(ev, &c, it, t, &owned)) {
+            const RtTextureMap *tm = t->tmap;
+            if (tm && tm->n > 0 && (it->kind == A_KW || it->kind == A_BLOCK)
+                && (it->op == K_texture_map || (bld_pattern_kind(it->op) >= 0
+                                                && rt_pattern_discrete_count(tm->pat.kind) > 0))) {
+                xf_identity(&after);
+                entries = 1;
+            }
+            continue;
+        }
         if ((it->kind == A_KW || it->kind == A_BLOCK)
             && (bld_is_pattern_kw(it->op) || is_pattern_mod_kw(it->op)))
             ev_error(ev, it->span, "texture pattern '%s' is not supported yet", kw_name(it->op));
         bld_unexpected(ev, it, "texture");
+    }
+    if (entries && t->tmap && ((const RtTextureMap *)t->tmap)->pat.kind != RT_PAT_AVERAGE) {
+        /* the entries see the map's transformed and warped point (POV-Ray) */
+        bld_texture_pattern_done(ev, t, owned, at);
+        bld_texmap_push_point(ev, t, &after);
+        return t;
     }
     bld_texture_pattern_done(ev, t, owned, at);
     return t;

@@ -1211,3 +1211,147 @@ RgTexture *bld_uv_map_texture(Ev *ev, const RgTexture *t)
     Span none = { SRC_NONE, 0, 0 };
     return uv_push_texture(ev, t, none, 0);
 }
+
+/* ---- texture maps: the textures see the map's warped point ---------------------------------- */
+
+/* POV-Ray evaluates the textures of a texture_map (or list) at the map pattern's point after
+ * its transforms AND warps (tpoint), while the tracer evaluates them at the world point with
+ * the transforms applied after the map composed into them. That agrees as long as the map has
+ * no warp and no transform given before its entries; otherwise every pattern inside the
+ * entries is rewritten to start from the map's point: head transform = the map's, then the
+ * map's warps, then its own transform (what it had, minus the transforms composed after the
+ * map: `after`), then its own warps. */
+typedef struct PushCtx {
+    const Xform *head;          /* the map's head transform (NULL: identity) */
+    const RtWarp *warps;        /* the map's warps */
+    int nwarps;
+    Xform inv_after;            /* inverse of the transforms composed into the entries */
+} PushCtx;
+
+static Xform *push_head(Ev *ev, const PushCtx *pc)
+{
+    return pc->head ? bld_xf_dup(ev, pc->head) : NULL;
+}
+
+/* the map's warps, then TRANSFORM(own), then the pattern's own warps; own = inv_after ∘ xf */
+static void push_pattern(Ev *ev, const PushCtx *pc, RtPattern *pat, const Xform *xf)
+{
+    Xform own;
+    if (xf) xf_compose(&own, xf, &pc->inv_after);
+    else own = pc->inv_after;
+    int hasown = !xf_is_identity(&own);
+    int n = pc->nwarps + hasown + pat->nwarps;
+    RtWarp *w = bld_alloc(ev, sizeof *w * (size_t)(n ? n : 1));
+    for (int i = 0; i < pc->nwarps; i++) {
+        w[i] = pc->warps[i];
+        /* the map's classic turbulence is a plain warp for the entries (marble and wood would
+         * otherwise take it as their own) */
+        if (w[i].kind == RT_WARP_TURB) w[i].kind = RT_WARP_EXTRA_TURB;
+    }
+    if (hasown) {
+        rt_warp_init(&w[pc->nwarps], RT_WARP_TRANSFORM);
+        w[pc->nwarps].xf = own;
+    }
+    if (pat->nwarps) memcpy(w + pc->nwarps + hasown, pat->warps, sizeof *w * (size_t)pat->nwarps);
+    pat->warps = w;
+    pat->nwarps = n;
+}
+
+static const RgPigment *push_pigment(Ev *ev, const PushCtx *pc, const RgPigment *p, int depth)
+{
+    if (!p || !p->pattern || p->kind == RG_PIG_SOLID || pig_is_uv(p) || depth > 32) return p;
+    RgPigment *r = bld_alloc(ev, sizeof *r);
+    *r = *p;
+    if (p->kind == RG_PIG_IMAGE) {
+        const RtImageMap *om = p->pattern;
+        RtImageMap *m = bld_alloc(ev, sizeof *m);
+        *m = *om;
+        atomic_init(&m->tex, NULL);
+        RtPattern *wp = bld_alloc(ev, sizeof *wp);
+        if (om->warp) *wp = *om->warp;
+        else rt_pattern_init(wp, RT_PAT_PLAIN);
+        push_pattern(ev, pc, wp, p->xf);
+        m->warp = wp;
+        r->pattern = m;
+        r->xf = push_head(ev, pc);
+        return r;
+    }
+    const RtPigmentPattern *op = p->pattern;
+    if (op->pat.kind == RT_PAT_AVERAGE) return p;   /* (its pigments are evaluated at its point) */
+    RtPigmentPattern *pp = bld_alloc(ev, sizeof *pp);
+    *pp = *op;
+    push_pattern(ev, pc, &pp->pat, p->xf);
+    if (op->nsub > 0) {     /* map entries carry the same transforms: rewritten the same way */
+        const RgPigment **subs = bld_alloc(ev, sizeof *subs * (size_t)op->nsub);
+        for (int i = 0; i < op->nsub; i++) subs[i] = push_pigment(ev, pc, op->sub[i], depth + 1);
+        pp->sub = subs;
+    }
+    r->pattern = pp;
+    r->xf = push_head(ev, pc);
+    return r;
+}
+
+static RgNormal *push_normal(Ev *ev, const PushCtx *pc, RgNormal *n)
+{
+    if (!n || !n->pattern) return n;
+    const RtNormalPattern *onp = n->pattern;
+    if (onp->pat.uv_mapping || onp->bump_map) return n;
+    RgNormal *r = bld_alloc(ev, sizeof *r);
+    *r = *n;
+    RtNormalPattern *np = bld_alloc(ev, sizeof *np);
+    *np = *onp;
+    push_pattern(ev, pc, &np->pat, n->xf);      /* (its normal_map entries use its point) */
+    r->pattern = np;
+    r->xf = push_head(ev, pc);
+    return r;
+}
+
+static const RgTexture *push_texture(Ev *ev, const PushCtx *pc, const RgTexture *t, int depth)
+{
+    if (!t || depth > 32) return t;
+    RgTexture *r = bld_tex_copy_layer(ev, t);
+    if (r->tmap) {
+        const RtTextureMap *om = r->tmap;
+        if (!om->pat.uv_mapping) {
+            RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+            *tm = *om;
+            push_pattern(ev, pc, &tm->pat, om->xf);
+            tm->xf = push_head(ev, pc);
+            const RgTexture **subs = bld_alloc(ev, sizeof *subs * (size_t)(om->n ? om->n : 1));
+            for (int i = 0; i < om->n; i++) subs[i] = push_texture(ev, pc, om->tex[i], depth + 1);
+            tm->tex = subs;
+            r->tmap = tm;
+        }
+    } else {
+        r->pigment = (RgPigment *)push_pigment(ev, pc, r->pigment, 0);
+        r->normal = push_normal(ev, pc, r->normal);
+    }
+    r->next_layer = (RgTexture *)push_texture(ev, pc, t->next_layer, depth + 1);
+    return r;
+}
+
+void bld_texmap_push_point(Ev *ev, RgTexture *t, const Xform *after)
+{
+    if (!t->tmap) return;
+    const RtTextureMap *om = t->tmap;
+    if (om->pat.uv_mapping || om->pat.kind == RT_PAT_AVERAGE || om->n == 0) return;
+    int warped = 0;
+    for (int i = 0; i < om->pat.nwarps; i++)
+        if (om->pat.warps[i].kind != RT_WARP_TRANSFORM) warped = 1;
+    /* the head transform beyond what the entries carry: transforms given before the entries */
+    Xform before;
+    xf_invert(&before, after);
+    if (om->xf) xf_compose(&before, om->xf, &before);
+    if (!warped && om->pat.nwarps == 0 && xf_is_identity(&before)) return;
+    PushCtx pc;
+    pc.head = om->xf;
+    pc.warps = om->pat.warps;
+    pc.nwarps = om->pat.nwarps;
+    xf_invert(&pc.inv_after, after);
+    RtTextureMap *tm = bld_alloc(ev, sizeof *tm);
+    *tm = *om;
+    const RgTexture **subs = bld_alloc(ev, sizeof *subs * (size_t)om->n);
+    for (int i = 0; i < om->n; i++) subs[i] = push_texture(ev, &pc, om->tex[i], 0);
+    tm->tex = subs;
+    t->tmap = tm;
+}

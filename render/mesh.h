@@ -73,6 +73,12 @@ typedef struct RgObject RgObject;
  * world-space hit point's x and y) and for an invalid sub. */
 bool rt_mesh_uv(const RgObject *o, int sub, V3 local_p, double *u, double *v);
 
+/* Shadow-ray form of the RG_MESH shape's isect (added 2026-12-14): some hit of the mesh with
+ * tmin < t < tmax (the first the traversal meets, not necessarily the nearest) as out[0];
+ * returns 0 or 1. Same signature as RtShapeOps.isect (render/shape.h). */
+struct RtRoot;
+int rt_mesh_isect_any(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, struct RtRoot *out);
+
 /* Standalone triangle / smooth_triangle (double precision, POV's Compute_Triangle). */
 typedef struct RtTri {
     V3 p[3];

@@ -1002,6 +1002,13 @@ static RgColor pt_pattern_color(const RgPigment *pig, V3 world_point, const RtPa
     if (pp->pat.kind == RT_PAT_AVERAGE) {
         RgColor sum = black;
         double wsum = 0.0;
+        if (pp->pat.nwarps > 0) {
+            /* POV evaluates the averaged pigments at the average's warped point (Warp_EPoint);
+             * they already carry the average's transforms, so go back to world space */
+            V3 q = pig->xf ? xf_inv_point(pig->xf, world_point) : world_point;
+            q = rt_pattern_warp(&pp->pat, q);
+            world_point = pig->xf ? xf_point(pig->xf, q) : q;
+        }
         for (int i = 0; i < pp->nsub; i++) {
             RgColor c = rt_pigment_color_ctx(pp->sub[i], world_point, ctx);
             sum = pt_mix(sum, 1.0, c, pp->sub_value[i]);

@@ -16,23 +16,35 @@ static const char *kind_name(RgKind k)
     return (unsigned)k < RG__KIND_COUNT ? names[k] : "object";
 }
 
-/* An interior that changes rays passing through it. */
-static int interior_acts(const RgInterior *in)
-{
-    return in && (in->ior != 1.0 || in->fade_distance != 0.0);
-}
+/* What can make use of interior `in` under o: light passing through some primitive carrying
+ * it (ior, fade), or a fresnel reflection on one (ior alone). Texture maps count as both. */
+typedef struct Use { int transmit, fresnel; } Use;
 
-/* Whether some primitive under o carrying interior `in` can let light through. */
-static int may_transmit(const RgObject *o, const RgInterior *in, int depth)
+static int tex_fresnel(const RgTexture *t)
 {
-    if (depth > 200)
-        return 1;
-    if (o->nkids == 0)
-        return o->interior == in && !rt_object_opaque(o);
-    for (int i = 0; i < o->nkids; i++)
-        if (may_transmit(o->kids[i], in, depth + 1))
+    for (; t; t = t->next_layer)
+        if (t->tmap || (t->finish && t->finish->reflection_fresnel))
             return 1;
     return 0;
+}
+
+static void interior_use(const RgObject *o, const RgInterior *in, Use *u, int depth)
+{
+    if (depth > 200) {
+        u->transmit = u->fresnel = 1;
+        return;
+    }
+    if (o->nkids == 0) {
+        if (o->interior != in)
+            return;
+        if (!rt_object_opaque(o))
+            u->transmit = 1;
+        if (tex_fresnel(o->tex) || tex_fresnel(o->interior_tex))
+            u->fresnel = 1;
+        return;
+    }
+    for (int i = 0; i < o->nkids; i++)
+        interior_use(o->kids[i], in, u, depth + 1);
 }
 
 /* The interior is warned about where it first appears going down the tree (the object the
@@ -43,22 +55,29 @@ static int check_interiors(const RgObject *o, const RgInterior *parent, RtCheckW
     int n = 0;
     if (depth > 200)
         return 0;
-    if (o->interior != parent && interior_acts(o->interior) && !may_transmit(o, o->interior, 0)) {
-        char what[96] = "", msg[320];
-        const RgInterior *in = o->interior;
-        if (in->ior != 1.0)
-            snprintf(what, sizeof what, "ior %g", in->ior);
-        if (in->fade_distance != 0.0)
-            snprintf(what + strlen(what), sizeof what - strlen(what), "%sfade_distance %g",
-                     what[0] ? ", " : "", in->fade_distance);
-        snprintf(msg, sizeof msg,
-                 "interior (%s) has no effect: no pigment of this %s filters or transmits light "
-                 "(give it rgbf or rgbt)", what, kind_name(o->kind));
-        warn(ctx, o->span, msg);
-        n++;
+    const RgInterior *in = o->interior;
+    if (in && in != parent && (in->ior != 1.0 || in->fade_distance != 0.0)) {
+        Use u = {0, 0};
+        interior_use(o, in, &u, 0);
+        int ior_idle = in->ior != 1.0 && !u.transmit && !u.fresnel;
+        int fade_idle = in->fade_distance != 0.0 && !u.transmit;
+        if (ior_idle || fade_idle) {
+            char what[96] = "", msg[320];
+            if (ior_idle)
+                snprintf(what, sizeof what, "ior %g", in->ior);
+            if (fade_idle)
+                snprintf(what + strlen(what), sizeof what - strlen(what), "%sfade_distance %g",
+                         what[0] ? " and " : "", in->fade_distance);
+            snprintf(msg, sizeof msg,
+                     "interior %s %s no effect: no pigment of this %s filters or transmits light "
+                     "(give it rgbf or rgbt)", what, ior_idle && fade_idle ? "have" : "has",
+                     kind_name(o->kind));
+            warn(ctx, o->span, msg);
+            n++;
+        }
     }
     for (int i = 0; i < o->nkids; i++)
-        n += check_interiors(o->kids[i], o->interior, warn, ctx, depth + 1);
+        n += check_interiors(o->kids[i], in, warn, ctx, depth + 1);
     return n;
 }
 

@@ -8,8 +8,8 @@
 typedef void (*RtCheckWarn)(void *ctx, Span at, const char *msg);
 
 /* Looks the evaluated scene over for what was parsed but can never show (docs/TESTING.md):
- *  - an interior (ior other than 1, fade_distance) on an object no pigment of which filters or
- *    transmits light: no ray ever enters it;
+ *  - an interior's ior (other than 1) or fade_distance on an object no pigment of which filters
+ *    or transmits light: no ray ever enters it (a fresnel reflection still uses the ior);
  *  - an object lying entirely more than 1e7 units (TOL_MAX_DIST, POV-Ray's MAX_DISTANCE) from
  *    the camera: camera rays drop hits that far.
  * Returns the number of warnings given. */

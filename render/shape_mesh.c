@@ -167,8 +167,43 @@ static void range_bounds(const Bld *B, int first, int count, uint32_t *bb)
 
 typedef struct Bin { uint32_t bb[6]; int n; } Bin;
 
-/* node ni covers pr[first..first+count) with (grid) bounds bb */
-static void build(Bld *B, uint32_t ni, int first, int count, const uint32_t *bb, int depth)
+/* The bins of one node: on its widest axis (binning all three costs 3x, and measured on the
+ * benchmark meshes the trees trace within 2 % of the three-axis ones). The centroids (lo + hi)
+ * lie in [2 lo, 2 hi] of the node's bounds. */
+typedef struct BinSet {
+    int ax, nb;
+    uint32_t clo;
+    uint64_t k;                 /* 0: the node is flat on every axis (no split by bins) */
+    Bin b[NBINS];
+} BinSet;
+
+static void binset_init(BinSet *s, const Bld *B, const uint32_t *bb, int count)
+{
+    s->nb = count < NBINS ? (count > 1 ? count : 1) : NBINS;
+    s->ax = 0;
+    double wext = -1;
+    for (int a = 0; a < 3; a++) {
+        double ext = (double)(bb[3 + a] - bb[a]) * B->inv[a];
+        if (ext > wext) { wext = ext; s->ax = a; }
+    }
+    s->clo = 2 * bb[s->ax];
+    uint32_t cext = 2 * (bb[3 + s->ax] - bb[s->ax]);
+    s->k = cext > 0 ? ((uint64_t)s->nb << 32) / ((uint64_t)cext + 1) : 0;
+    for (int b = 0; b < s->nb; b++) { qempty(s->b[b].bb); s->b[b].n = 0; }
+}
+
+static inline void binset_add(BinSet *s, const Prim *p)
+{
+    Bin *bn = &s->b[bin_of(cen(p, s->ax), s->clo, s->k)];
+    bn->n++;
+    qgrow_prim(bn->bb, p);
+}
+
+/* Node ni covers pr[first..first+count) with (grid) bounds bb; bs: its faces already binned
+ * (by the parent's partition pass), or NULL. Each level costs one pass over its faces: the
+ * partition, which bins every face into its child's bins on the way. */
+static void build(Bld *B, uint32_t ni, int first, int count, const uint32_t *bb, BinSet *bs,
+                  int depth)
 {
     RtMeshNode *node = &B->nodes[ni];
     for (int a = 0; a < 3; a++) {
@@ -180,45 +215,33 @@ static void build(Bld *B, uint32_t ni, int first, int count, const uint32_t *bb,
         node->count = (uint32_t)count;
         return;
     }
-    int nb = count < NBINS ? count : NBINS;   /* small nodes: fewer bins (less set-up) */
-    /* the centroids (lo + hi) lie in [2 lo, 2 hi] of the node's bounds. Bins on the widest
-     * axis only: 3x cheaper than all three, and measured on the benchmark meshes the trees
-     * trace within 2 % of the three-axis ones */
-    int ax = 0;
-    double wext = -1;
-    for (int a = 0; a < 3; a++) {
-        double ext = (double)(bb[3 + a] - bb[a]) * B->inv[a];
-        if (ext > wext) { wext = ext; ax = a; }
+    BinSet own;
+    if (!bs) {
+        bs = &own;
+        binset_init(bs, B, bb, count);
+        if (bs->k)
+            for (int i = first; i < first + count; i++) binset_add(bs, &B->pr[i]);
     }
-    uint32_t clo = 2 * bb[ax], cext = 2 * (bb[3 + ax] - bb[ax]);
-    uint64_t k = cext > 0 ? ((uint64_t)nb << 32) / ((uint64_t)cext + 1) : 0;
-    Bin bins[NBINS];
+    int nb = bs->nb, ax = bs->ax;
     int best_split = -1;
     double best_cost = HUGE_VAL;
-    if (k > 0) {
-        for (int b = 0; b < nb; b++) { qempty(bins[b].bb); bins[b].n = 0; }
-        for (int i = first; i < first + count; i++) {
-            const Prim *p = &B->pr[i];
-            Bin *bn = &bins[bin_of(cen(p, ax), clo, k)];
-            bn->n++;
-            qgrow_prim(bn->bb, p);
-        }
+    if (bs->k) {
         double rarea[NBINS];
         int rcnt[NBINS];
         uint32_t acc[6];
         qempty(acc);
         int c = 0;
         for (int i = nb - 1; i > 0; i--) {
-            qgrow(acc, bins[i].bb);
-            c += bins[i].n;
+            qgrow(acc, bs->b[i].bb);
+            c += bs->b[i].n;
             rarea[i] = qarea(B, acc);
             rcnt[i] = c;
         }
         qempty(acc);
         c = 0;
         for (int i = 0; i < nb - 1; i++) {
-            qgrow(acc, bins[i].bb);
-            c += bins[i].n;
+            qgrow(acc, bs->b[i].bb);
+            c += bs->b[i].n;
             if (c == 0 || rcnt[i + 1] == 0) continue;
             double cost = qarea(B, acc) * c + rarea[i + 1] * rcnt[i + 1];
             if (cost < best_cost) { best_cost = cost; best_split = i; }
@@ -233,29 +256,49 @@ static void build(Bld *B, uint32_t ni, int first, int count, const uint32_t *bb,
     }
     int mid;
     uint32_t lbb[6], rbb[6];
+    BinSet *lbs = NULL, *rbs = NULL;
+    BinSet L, R;
     if (best_split < 0 || depth > 60) {
         median_split(B, first, count, ax);
         mid = first + count / 2;
         range_bounds(B, first, mid - first, lbb);
         range_bounds(B, mid, first + count - mid, rbb);
     } else {
-        int i = first, j = first + count - 1;
-        while (i <= j) {
-            if (bin_of(cen(&B->pr[i], ax), clo, k) <= best_split) i++;
-            else { Prim t = B->pr[i]; B->pr[i] = B->pr[j]; B->pr[j] = t; j--; }
-        }
-        mid = i;
         qempty(lbb);
         qempty(rbb);
-        for (int b = 0; b < nb; b++)
-            if (bins[b].n) qgrow(b <= best_split ? lbb : rbb, bins[b].bb);
+        int lcount = 0;
+        for (int b = 0; b < nb; b++) {
+            if (!bs->b[b].n) continue;
+            qgrow(b <= best_split ? lbb : rbb, bs->b[b].bb);
+            if (b <= best_split) lcount += bs->b[b].n;
+        }
+        binset_init(&L, B, lbb, lcount);
+        binset_init(&R, B, rbb, count - lcount);
+        uint64_t pk = bs->k;
+        uint32_t pclo = bs->clo;
+        int i = first, j = first + count - 1;
+        while (i <= j) {
+            if (bin_of(cen(&B->pr[i], ax), pclo, pk) <= best_split) {
+                if (L.k) binset_add(&L, &B->pr[i]);
+                i++;
+            } else {
+                Prim t = B->pr[i];
+                B->pr[i] = B->pr[j];
+                B->pr[j] = t;
+                if (R.k) binset_add(&R, &B->pr[j]);
+                j--;
+            }
+        }
+        mid = i;
+        lbs = &L;
+        rbs = &R;
     }
     uint32_t left = B->nnodes;
     B->nnodes += 2;
     node->idx = left;
     node->count = 0;
-    build(B, left, first, mid - first, lbb, depth + 1);
-    build(B, left + 1, mid, first + count - mid, rbb, depth + 1);
+    build(B, left, first, mid - first, lbb, lbs, depth + 1);
+    build(B, left + 1, mid, first + count - mid, rbb, rbs, depth + 1);
 }
 
 bool rt_mesh_face_degenerate(const float *a, const float *b, const float *c)
@@ -288,8 +331,10 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     B.pr = scratch_alloc(prsize);
     /* nodes go straight into long-lived memory: a big arena block is a fresh mapping, so the
      * unused tail of the 2n + 2 worst case is never touched (no copy, no extra RSS) */
-    B.nodes = alloc(ctx, (size_t)(2 * n + 2) * sizeof *B.nodes);
+    B.nodes = alloc(ctx, (size_t)(2 * n + 2) * sizeof *B.nodes + 64);
     if (!B.pr || !B.nodes) goto oom;
+    /* sibling pairs (even index, 2 x 32 bytes) on one 64-byte cache line */
+    B.nodes = (RtMeshNode *)(void *)(((uintptr_t)B.nodes + 63) & ~(uintptr_t)63);
     float rlo[3] = {INFINITY, INFINITY, INFINITY}, rhi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t i = 0; i < n; i++)
         for (int c = 0; c < 3; c++) {
@@ -321,7 +366,7 @@ int rt_mesh_build(RtMesh *m, void *(*alloc)(void *ctx, size_t n), void *ctx)
     B.nnodes = 2;
     uint32_t bb[6];
     range_bounds(&B, 0, (int)n, bb);
-    build(&B, 0, 0, (int)n, bb, 0);
+    build(&B, 0, 0, (int)n, bb, NULL, 0);
     /* faces into leaf order (so no index indirection while tracing), without extra memory:
      * the ids are packed into the front of the prim array (entry i is written before prim
      * i's id is read... and never over a later prim), its other 12 bytes a face serve as the
@@ -419,8 +464,10 @@ static inline double wtri(const WRay *r, const float *pa, const float *pb, const
     return tt / det;
 }
 
-/* The k (<= RT_SH_MAX_ROOTS) nearest hits with tmin < t < tmax, sorted; returns how many. */
-static int mesh_hits(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, int k, RtRoot *out)
+/* The k (<= RT_SH_MAX_ROOTS) nearest hits with tmin < t < tmax, sorted; returns how many.
+ * any: the first hit found ends the search (shadow rays: it need not be the nearest). */
+static int mesh_hits(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, int k, RtRoot *out,
+                     int any)
 {
     if (!m->nnodes) return 0;
     WRay r;
@@ -443,6 +490,7 @@ static int mesh_hits(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, int 
                 while (j > 0 && out[j - 1].t > t) { out[j] = out[j - 1]; j--; }
                 out[j].t = t;
                 out[j].sub = (int)i;
+                if (any) return n;
                 if (n == k) lim = out[k - 1].t;
             }
         } else {
@@ -470,7 +518,7 @@ static int mesh_hits(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, int 
 int rt_mesh_nearest(const RtMesh *m, V3 o, V3 d, double tmin, double tmax, double *tout)
 {
     RtRoot h;
-    if (!mesh_hits(m, o, d, tmin, tmax, 1, &h)) return -1;
+    if (!mesh_hits(m, o, d, tmin, tmax, 1, &h, 0)) return -1;
     *tout = h.t;
     return h.sub;
 }
@@ -527,7 +575,12 @@ V3 rt_mesh_normal(const RtMesh *m, uint32_t face, V3 p)
 static int mesh_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
     const RtMesh *m = o->u.mesh.m;
-    return mesh_hits(m, ro, rd, tmin, tmax, m->has_inside ? RT_SH_MAX_ROOTS : 1, out);
+    return mesh_hits(m, ro, rd, tmin, tmax, m->has_inside ? RT_SH_MAX_ROOTS : 1, out, 0);
+}
+
+int rt_mesh_isect_any(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
+{
+    return mesh_hits(o->u.mesh.m, ro, rd, tmin, tmax, 1, out, 1);
 }
 
 static V3 mesh_normal(const RgObject *o, V3 p, int sub)

@@ -99,7 +99,7 @@ def env(d, texel):
     az = math.atan2(x, z)
     hill = 0.012 + 0.11 * fbm(math.cos(az) * 3.0 + 5, math.sin(az) * 3.0, 0.5, 5) ** 2 \
         + 0.05 * max(0.0, math.sin(az * 2 + 1)) ** 3
-    cover = min(1.0, max(0.0, (hill - y) / texel + 0.5))
+    cover = min(1.0, max(0.0, (hill - y) / (3 * texel) + 0.5))   # soft: 3 texels
     if cover >= 1.0:
         return ground(x, y, z, hill)
     if cover <= 0.0:

@@ -10,10 +10,24 @@
 #include <cmocka.h>
 #include "render/mesh.h"
 #include "render/scene.h"
+#include "render/shape.h"
 
 #define PI 3.14159265358979323846
 
-static void *alloc_cb(void *ctx, size_t n) { (void)ctx; return calloc(1, n); }
+/* allocations rt_mesh_build asks for (it may hand out an offset into one), freed by free_all */
+static void *allocs[64];
+static int nallocs;
+static void *alloc_cb(void *ctx, size_t n)
+{
+    (void)ctx;
+    void *p = calloc(1, n);
+    if (p && nallocs < 64) allocs[nallocs++] = p;
+    return p;
+}
+static void free_all(void)
+{
+    while (nallocs > 0) free(allocs[--nallocs]);
+}
 
 static uint64_t rng_state;
 static double rnd(void)      /* xorshift64*, uniform in [0, 1) */
@@ -69,7 +83,7 @@ static void torus_free(Torus *t)
 {
     free(t->v);
     free(t->f);
-    free(t->m.nodes);
+    free_all();
 }
 
 static V3 vtx(const Torus *t, uint32_t i) { return v3(t->v[i][0], t->v[i][1], t->v[i][2]); }
@@ -242,7 +256,7 @@ static void test_smooth_normal(void **st)
     fn[0][0] = RT_MESH_FLAT;
     r = rt_mesh_normal(&m, 0, v3(0.25, 0.5, 0));
     assert_true(fabs(r.x) < 1e-12 && fabs(r.y) < 1e-12 && r.z != 0);
-    free(m.nodes);
+    free_all();
 }
 
 /* Point location gives the face a surface point lies on and its barycentric weights (the
@@ -359,7 +373,44 @@ static void test_mesh_uv(void **st)
     assert_false(rt_mesh_uv(&o, nf, q, &u, &w));
     o.kind = RG_TRIANGLE;
     assert_false(rt_mesh_uv(&o, 0, q, &u, &w));
-    free(m.nodes);
+    free_all();
+}
+
+/* The shadow-ray form finds a hit exactly when there is one below tmax, and it is a real one. */
+static void test_isect_any(void **st)
+{
+    (void)st;
+    Torus t;
+    torus_make(&t, 60, 30, 1.0, 0.3);
+    RgObject o;
+    memset(&o, 0, sizeof o);
+    o.kind = RG_MESH;
+    o.u.mesh.m = &t.m;
+    rng_state = 1234;
+    int hits = 0;
+    for (int i = 0; i < 5000; i++) {
+        V3 org = v3_scale(rnd_dir(), 3.0), d = v3_norm(v3_sub(v3_scale(rnd_dir(), 1.2 * rnd()), org));
+        double tmax = 1.5 + 3.0 * rnd(), tn;
+        int f = rt_mesh_nearest(&t.m, org, d, 1e-6, tmax, &tn);
+        RtRoot r[4];
+        int n = rt_mesh_isect_any(&o, org, d, 1e-6, tmax, (struct RtRoot *)r);
+        assert_int_equal(n, f >= 0 ? 1 : 0);
+        if (n) {
+            hits++;
+            assert_true(r[0].t >= tn && r[0].t < tmax);
+            double tk;   /* the reported face is hit at the reported distance */
+            RtMesh one = t.m;
+            RtMeshNode leaf = t.m.nodes[0];
+            leaf.idx = (uint32_t)r[0].sub;
+            leaf.count = 1;
+            one.nodes = &leaf;
+            one.nnodes = 1;
+            assert_int_equal(rt_mesh_nearest(&one, org, d, 1e-6, tmax, &tk), r[0].sub);
+            assert_true(tk == r[0].t);
+        }
+    }
+    assert_true(hits > 500);
+    torus_free(&t);
 }
 
 int main(void)
@@ -375,6 +426,7 @@ int main(void)
         cmocka_unit_test(test_polygon_even_odd),
         cmocka_unit_test(test_locate_weights),
         cmocka_unit_test(test_mesh_uv),
+        cmocka_unit_test(test_isect_any),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
