@@ -26,7 +26,7 @@ typedef struct Rd {
     Span last;
     int in_nl;                  /* decoding a packed run */
     PrsNumCursor nc;
-    uint32_t nl_file;
+    uint32_t nl_file, nl_beg;
     int have;                   /* `it` holds the next item */
     int kind;                   /* RI_*: what it is */
     PrsNumItem it;              /* RI_NUM / RI_VEC values */
@@ -65,6 +65,7 @@ static void rd_nl_start(Rd *r, const Ast *a)
     r->nc.pos = a->span.beg;
     r->nc.end = a->span.end;
     r->nl_file = a->span.file;
+    r->nl_beg = a->span.beg;
 }
 
 /* Makes the next item current; returns 0 at the end of the block. */
@@ -79,6 +80,8 @@ static int rd_fill(Rd *r)
                 return r->have = 1;
             }
             r->in_nl = 0;
+            /* decoded: a big mapped source drops those pages again (lexer/source.h) */
+            src_release(r->ev->src, r->nl_file, r->nl_beg, r->nc.end);
         }
         const Ast *a;
         if (r->fast) {

@@ -135,16 +135,24 @@ RgObject *bld_obj_copy(Ev *ev, const RgObject *o)
  * copy of the object's top layer (POV-Ray modifies a plain texture in place, layered or not;
  * only a texture_map/material_map top gets a new default layer, with the textures issue),
  * or a copy of the default texture when the object has none. */
-static RgTexture *plain_layer(Ev *ev, RgObject *o)
+static RgTexture *plain_layer(Ev *ev, RgObject *o, Span at)
 {
     if (!o->tex) o->tex = bld_tex_copy_layer(ev, bld_default_texture(ev));
-    else o->tex = bld_tex_copy_layer(ev, o->tex);
+    else {
+        /* POV-Ray: "Cannot layer over a patterned texture." (measured) */
+        if (o->tex->tmap) ev_error(ev, at, "cannot layer over a patterned texture");
+        o->tex = bld_tex_copy_layer(ev, o->tex);
+    }
     return o->tex;
 }
 
-static RgTexture *layer_over(Ev *ev, RgTexture *top, RgTexture *below)
+/* A texture over the ones an object has. A texture_map / texture list / average is a whole
+ * texture: POV-Ray layers nothing over it nor it over anything (its messages, measured). */
+static RgTexture *layer_over(Ev *ev, RgTexture *top, RgTexture *below, Span at)
 {
     if (!below) return top;
+    if (top->tmap) ev_error(ev, at, "cannot layer a patterned texture over another");
+    if (below->tmap) ev_error(ev, at, "cannot layer over a patterned texture");
     RgTexture *r = bld_tex_copy_chain(ev, top), *last = r;
     while (last->next_layer) last = last->next_layer;
     last->next_layer = below;
@@ -268,6 +276,14 @@ static void modifier_inverse(Ev *ev, const Ast *it, RgObject *o)
     o->flags ^= RG_INVERSE;
 }
 
+/* A texture given after the object's uv_mapping is uv-mapped (every layer; layers already
+ * wrapped are left alone, so applying it again after each modifier is harmless). */
+static RgTexture *uv_after(Ev *ev, const RgObject *o, RgTexture *t)
+{
+    if (!t || !(o->flags & RG_UV_MAPPING)) return t;
+    return bld_uv_map_texture(ev, t);
+}
+
 /* OBJECT_MODIFIER (any object): returns 0 when `it` is not one. */
 static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
 {
@@ -279,23 +295,26 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
     if (it->kind == A_BLOCK) {
         switch (it->op) {
         case K_texture:
-            o->tex = layer_over(ev, bld_texture(ev, it), o->tex);
+            o->tex = uv_after(ev, o, layer_over(ev, bld_texture(ev, it), o->tex, it->span));
             return 1;
         case K_interior_texture:
-            o->interior_tex = layer_over(ev, bld_texture(ev, it), o->interior_tex);
+            o->interior_tex = uv_after(ev, o, layer_over(ev, bld_texture(ev, it), o->interior_tex,
+                                                         it->span));
             return 1;
         case K_pigment: {
-            RgTexture *t = plain_layer(ev, o);
+            RgTexture *t = plain_layer(ev, o, it->span);
             t->pigment = bld_pigment(ev, it, t->pigment);
+            o->tex = uv_after(ev, o, o->tex);
             return 1;
         }
         case K_normal: {
-            RgTexture *t = plain_layer(ev, o);
+            RgTexture *t = plain_layer(ev, o, it->span);
             t->normal = bld_normal(ev, it, t->normal);
+            o->tex = uv_after(ev, o, o->tex);
             return 1;
         }
         case K_finish: {
-            RgTexture *t = plain_layer(ev, o);
+            RgTexture *t = plain_layer(ev, o, it->span);
             t->finish = bld_finish_block(ev, it, t->finish);
             return 1;
         }
@@ -305,8 +324,8 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         case K_material: {
             BldMaterial base = {o->tex, o->interior_tex, o->interior};
             BldMaterial *m = bld_material(ev, it, &base);
-            o->tex = m->tex;
-            o->interior_tex = m->itex;
+            o->tex = uv_after(ev, o, m->tex);
+            o->interior_tex = uv_after(ev, o, m->itex);
             o->interior = m->inter;
             return 1;
         }
@@ -389,7 +408,13 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         return 1;
     }
     case K_hierarchy: (void)flag_bool(ev, c); return 1;
-    case K_uv_mapping: ev_error(ev, it->span, "uv_mapping is not supported yet");
+    case K_uv_mapping:
+        /* POV-Ray: the textures given after it are uv-mapped; one given before is an error
+         * ("uv_mapping must be specified before texture.", measured) */
+        if (o->tex || o->interior_tex)
+            ev_error(ev, it->span, "uv_mapping must be given before the texture");
+        o->flags |= RG_UV_MAPPING;
+        return 1;
     default: return 0;
     }
 }

@@ -27,7 +27,19 @@
         memcpy((buf), LS->text + LS->inpos, n_);                                \
         LS->inpos += (uint32_t)n_;                                              \
         (result) = n_;                                                          \
+        lex_release_behind(LS);                                                 \
     } while (0)
+
+/* What the scanner has read of a big (mapped) file is dropped from memory as it goes: it comes
+ * back from the file if a message or the evaluator (A_NUMLIST) reads it again. */
+static void lex_release_behind(LexState *ls)
+{
+    enum { STEP = 4u << 20, KEEP = 1u << 16 };
+    if (ls->inpos > ls->released + STEP + KEEP) {
+        src_release(ls->src, ls->file, ls->released, ls->inpos - KEEP);
+        ls->released = ls->inpos - KEEP;
+    }
+}
 
 /* every rule: the token's span is [pos, pos + yyleng) */
 #define YY_USER_ACTION                                  \
@@ -189,6 +201,7 @@ int lex_start(LexState *ls, uint32_t from, void **scanner)
     ls->buf = NULL;
     ls->base = from;
     ls->inpos = from;
+    ls->released = from;
     ls->pos = from;
     ls->last_end = from;
     ls->cur = prt_yy_create_buffer(NULL, YY_BUF_SIZE, sc);

@@ -4,7 +4,14 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/mman.h>
+#include <fcntl.h>
+#include <unistd.h>
 #include "lexer/source.h"
+
+/* Files from this size on are mapped, not read (a 50 MB mesh then costs no copy, and what the
+ * parser has consumed can be dropped from memory: src_release). */
+#define SRC_MAP_MIN ((size_t)1 << 20)
 
 struct SrcSet {
     SrcFile *files;
@@ -41,7 +48,8 @@ void src_free(SrcSet *s)
     if (!s) return;
     for (size_t i = 0; i < s->nfiles; i++) {
         free(s->files[i].path);
-        free(s->files[i].text);
+        if (s->files[i].map_len) munmap(s->files[i].text, s->files[i].map_len);
+        else free(s->files[i].text);
         free(s->files[i].line_starts);
     }
     free(s->files);
@@ -65,7 +73,41 @@ static uint32_t add_file(SrcSet *s, char *path, char *text, size_t len, int from
     f->len = len;
     f->line_starts = NULL;
     f->nlines = 0;
+    f->map_len = 0;
     return (uint32_t)s->nfiles++;
+}
+
+/* A regular file of len bytes mapped read-only, followed by at least one zero byte: an
+ * anonymous zeroed reservation of len + 1 bytes with the file mapped over its start (the
+ * kernel zero-fills the last file page past the end; if the file ends on a page boundary the
+ * reservation's next page supplies the NUL). NULL when that fails (the caller reads instead). */
+static char *map_file(int fd, size_t len, size_t *map_len)
+{
+    long pg = sysconf(_SC_PAGESIZE);
+    size_t ps = pg > 0 ? (size_t)pg : 4096;
+    size_t total = (len + 1 + ps - 1) / ps * ps;
+    void *r = mmap(NULL, total, PROT_READ, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (r == MAP_FAILED) return NULL;
+    void *m = mmap(r, len, PROT_READ, MAP_PRIVATE | MAP_FIXED, fd, 0);
+    if (m == MAP_FAILED) { munmap(r, total); return NULL; }
+#ifdef MADV_SEQUENTIAL
+    madvise(r, len, MADV_SEQUENTIAL);
+#endif
+    *map_len = total;
+    return r;
+}
+
+void src_release(const SrcSet *s, uint32_t file, uint32_t beg, uint32_t end)
+{
+    if (file >= s->nfiles) return;
+    const SrcFile *f = &s->files[file];
+    if (!f->map_len || end <= beg) return;
+    if (end > f->len) end = (uint32_t)f->len;
+    long pg = sysconf(_SC_PAGESIZE);
+    uintptr_t ps = pg > 0 ? (uintptr_t)pg : 4096;
+    uintptr_t a = ((uintptr_t)f->text + beg + ps - 1) & ~(ps - 1);
+    uintptr_t b = ((uintptr_t)f->text + end) & ~(ps - 1);
+    if (b > a) madvise((void *)a, b - a, MADV_DONTNEED);
 }
 
 int src_load(SrcSet *s, const char *path, uint32_t *id)
@@ -75,6 +117,23 @@ int src_load(SrcSet *s, const char *path, uint32_t *id)
             *id = (uint32_t)i;
             return 0;
         }
+    {
+        int fd = open(path, O_RDONLY);
+        struct stat st;
+        if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+            (size_t)st.st_size >= SRC_MAP_MIN && (uint64_t)st.st_size <= 0xfffffff0u) {
+            size_t map_len = 0;
+            char *text = map_file(fd, (size_t)st.st_size, &map_len);
+            close(fd);
+            if (text) {
+                *id = add_file(s, xstrdup(path), text, (size_t)st.st_size, 1);
+                s->files[*id].map_len = map_len;
+                return 0;
+            }
+        } else if (fd >= 0) {
+            close(fd);
+        }
+    }
     FILE *fp = fopen(path, "rb");
     if (!fp) return -1;
     size_t cap = 1 << 16, len = 0;
@@ -120,6 +179,7 @@ static void compute_lines(SrcFile *f)
         if (f->text[i] == '\n') ls[k++] = (uint32_t)(i + 1);
     f->line_starts = ls;
     f->nlines = n;
+    if (f->map_len) madvise(f->text, f->len & ~(size_t)4095, MADV_DONTNEED); /* read back on use */
 }
 
 void src_linecol(const SrcSet *s, uint32_t file, uint32_t off, int *line, int *col)

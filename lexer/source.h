@@ -20,6 +20,9 @@ typedef struct SrcFile {
     size_t len;
     uint32_t *line_starts; /* byte offset of the first byte of each line */
     size_t nlines;
+    /* added 2026-12-14 (meshes): a big regular file is a read-only private mapping of the file
+     * (text must not be written); map_len is its length (0: malloc'd text) */
+    size_t map_len;
 } SrcFile;
 
 typedef struct SrcSet SrcSet;
@@ -35,6 +38,11 @@ uint32_t src_add_text(SrcSet *s, const char *name, const char *text, size_t len)
 const SrcFile *src_get(const SrcSet *s, uint32_t id);
 /* 1-based line and byte column of offset off in file. */
 void src_linecol(const SrcSet *s, uint32_t file, uint32_t off, int *line, int *col);
+
+/* Added 2026-12-14 (meshes): tells the registry that bytes [beg, end) of file are not needed
+ * for now. For a mapped file the whole pages inside are dropped from memory (they are read
+ * back from the file when touched again: the text stays valid); otherwise nothing happens. */
+void src_release(const SrcSet *s, uint32_t file, uint32_t beg, uint32_t end);
 
 /* Include path: directories searched, in order, after the including file's own directory.
  * src_find returns a malloc'd path of an existing file or NULL. */

@@ -46,6 +46,7 @@ typedef struct LexState {
     int last_kw;           /* the KwId of the last KW_ITEM token */
     int list_ready;        /* after `vertex_vectors {` etc.: try a NUMLIST token first */
     uint32_t inpos;        /* the next byte of text flex's buffer is filled from */
+    uint32_t released;     /* text before this was handed to src_release (big mapped files) */
 } LexState;
 
 typedef struct PrsCtx {

@@ -13,12 +13,17 @@
 
 /* A top-level entry: object o placed by pxf (o's parent space -> world; NULL = identity);
  * flags: o's ray-visibility flags ORed with those of the unions it was flattened out of. */
+enum { FAST_NONE, FAST_SPHERE, FAST_PLANE };
+
 typedef struct Entry {
     const RgObject *o;
     const Xform *pxf;
     unsigned flags;
+    int fast;               /* a direct sphere or plane: its roots computed inline from c, r */
     const RtShapeOps *ops;  /* a plain quadric-family primitive (no xf, clip, bound): tested here
                              * directly, as rt_obj_nearest would; NULL: through rt_obj_nearest */
+    V3 c;                   /* FAST_SPHERE: centre, radius; FAST_PLANE: normal, distance */
+    double r;
 } Entry;
 
 /* What rt_obj_nearest does for a primitive without transform, clip or bound, inlined. */
@@ -80,7 +85,16 @@ static bool entry_bounds(const Entry *e, V3 *lo, V3 *hi)
 
 static void add_entry(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flags)
 {
-    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK), direct_ops(o)};
+    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK), FAST_NONE, direct_ops(o), {0, 0, 0}, 0};
+    if (e.ops && o->kind == RG_SPHERE) {
+        e.fast = FAST_SPHERE;
+        e.c = o->u.sphere.center;
+        e.r = o->u.sphere.radius;
+    } else if (e.ops && o->kind == RG_PLANE) {
+        e.fast = FAST_PLANE;
+        e.c = o->u.plane.normal;
+        e.r = o->u.plane.dist;
+    }
     V3 lo, hi;
     if (entry_bounds(&e, &lo, &hi)) {
         Entry *nb = grow(a->bounded, &a->capb, a->nbounded + 1, sizeof *nb);
@@ -184,21 +198,57 @@ typedef struct Query {
     RtIsect best;
     const Xform *best_pxf;
     uint64_t tests;
-    bool any;               /* rt_occluded: the first hit ends the query */
     /* best came from a direct entry: its normal is computed at the end (from these) */
     const Entry *best_direct;
     V3 best_lo, best_ld;
     int best_sub;
+    /* the ray in the space of the last entry transform met (entries of one flattened union
+     * share it and sit side by side in leaf order) */
+    const Xform *xf_last;
+    V3 xo, xd;
 } Query;
 
-static void test_entry(Query *q, const Entry *e, double *tmax)
+static inline void found_direct(Query *q, const Entry *e, V3 o, V3 d, double t, int sub,
+                                double *tmax)
+{
+    *tmax = t;
+    q->best.t = t;
+    q->best.obj = e->o;
+    q->best_pxf = e->pxf;
+    q->best_direct = e;
+    q->best_lo = o;
+    q->best_ld = d;
+    q->best_sub = sub;
+    q->found = true;
+}
+
+/* Tests one entry, lowering *tmax on a nearer hit; returns whether it hit. */
+static inline __attribute__((always_inline)) bool test_entry(Query *q, const Entry *e,
+                                                             double *tmax)
 {
     if (e->flags & q->skip)
-        return;
+        return false;
     V3 o = q->o, d = q->d;
     if (e->pxf) {
-        o = xf_inv_point(e->pxf, o);
-        d = xf_inv_dir(e->pxf, d);
+        if (e->pxf != q->xf_last) {
+            q->xf_last = e->pxf;
+            q->xo = xf_inv_point(e->pxf, o);
+            q->xd = xf_inv_dir(e->pxf, d);
+        }
+        o = q->xo;
+        d = q->xd;
+    }
+    if (e->fast) {
+        /* what ops->isect computes, inline: the nearer root is the first one */
+        double t[2];
+        q->tests++;
+        int n = e->fast == FAST_SPHERE
+                    ? rt_sphere_roots(e->c, e->r, o, d, d_max(q->tmin, e->ops->tol), *tmax, t)
+                    : rt_plane_root(e->c, e->r, o, d, d_max(q->tmin, e->ops->tol), *tmax, t);
+        if (n <= 0)
+            return false;
+        found_direct(q, e, o, d, t[0], 0, tmax);
+        return true;
     }
     if (e->ops) {
         const RtShapeOps *ops = e->ops;
@@ -206,26 +256,16 @@ static void test_entry(Query *q, const Entry *e, double *tmax)
         q->tests++;
         int n = ops->isect(e->o, o, d, d_max(q->tmin, ops->tol), *tmax, r);
         if (n <= 0)
-            return;
+            return false;
         int k = 0;                  /* the first of the sorted roots: the smallest, the first
                                      * one listed among equals */
         for (int i = 1; i < n; i++)
             if (r[i].t < r[k].t)
                 k = i;
         if (!(r[k].t < *tmax))
-            return;
-        *tmax = r[k].t;
-        q->best.t = r[k].t;
-        q->best.obj = e->o;
-        q->best_pxf = e->pxf;
-        q->best_direct = e;
-        q->best_lo = o;
-        q->best_ld = d;
-        q->best_sub = r[k].sub;
-        q->found = true;
-        if (q->any)
-            *tmax = -HUGE_VAL;
-        return;
+            return false;
+        found_direct(q, e, o, d, r[k].t, r[k].sub, tmax);
+        return true;
     }
     RtIsect h;
     if (rt_obj_nearest(q->a->geom, e->o, o, d, q->tmin, *tmax, q->skip, &h, &q->tests) && h.t < *tmax) {
@@ -234,56 +274,90 @@ static void test_entry(Query *q, const Entry *e, double *tmax)
         q->best_pxf = e->pxf;
         q->best_direct = NULL;
         q->found = true;
-        if (q->any)
-            *tmax = -HUGE_VAL;      /* no box passes the slab test any more: traversal ends */
+        return true;
     }
+    return false;
 }
 
-static void leaf_fn(void *ctx, uint32_t prim, double *tmax)
+static inline __attribute__((always_inline)) bool leaf_nearest(void *ctx, const uint32_t *prims,
+                                                               uint32_t count, double *tmax)
 {
     Query *q = ctx;
-    if (q->any && q->found)
-        return;
-    test_entry(q, &q->a->bounded[prim], tmax);
+    const Entry *b = q->a->bounded;
+    for (uint32_t i = 0; i < count; i++)
+        test_entry(q, &b[prims[i]], tmax);
+    return false;
+}
+
+static inline __attribute__((always_inline)) bool leaf_any(void *ctx, const uint32_t *prims,
+                                                           uint32_t count, double *tmax)
+{
+    Query *q = ctx;
+    const Entry *b = q->a->bounded;
+    for (uint32_t i = 0; i < count; i++)
+        if (test_entry(q, &b[prims[i]], tmax))
+            return true;            /* the first hit ends a first-hit query */
+    return false;
 }
 
 static void count_query(const RtAccel *a, const Query *q, uint64_t visits)
 {
-    /* spread threads over slots by their stack address (approximate, low contention) */
+    /* spread threads over slots by their stack address. Plain (relaxed) loads and stores, not
+     * locked read-modify-writes: two threads meeting on one slot at the same moment may lose a
+     * count, which these statistics can afford (a locked add per ray costs more than they are
+     * worth); one thread alone counts exactly */
     int slot_i = (int)((((uintptr_t)q >> 14) * 0x9E3779B97F4A7C15ull) >> 58) % STAT_SLOTS;
     StatSlot *slot = (StatSlot *)&a->stats[slot_i];
-    atomic_fetch_add_explicit(&slot->rays, 1, memory_order_relaxed);
-    atomic_fetch_add_explicit(&slot->node_visits, visits, memory_order_relaxed);
-    atomic_fetch_add_explicit(&slot->prim_tests, q->tests, memory_order_relaxed);
+    atomic_store_explicit(&slot->rays, atomic_load_explicit(&slot->rays, memory_order_relaxed) + 1,
+                          memory_order_relaxed);
+    atomic_store_explicit(&slot->node_visits,
+                          atomic_load_explicit(&slot->node_visits, memory_order_relaxed) + visits,
+                          memory_order_relaxed);
+    atomic_store_explicit(&slot->prim_tests,
+                          atomic_load_explicit(&slot->prim_tests, memory_order_relaxed) + q->tests,
+                          memory_order_relaxed);
 }
 
-/* A query for ray within (tmin, ...); any = stop at the first hit found (shadow rays). */
-static void query_init(Query *q, const RtAccel *a, const RtRay *ray, double tmin, unsigned flags,
-                       bool any)
+/* rt_skip_mask, inline */
+static inline unsigned skip_mask(unsigned ray_flags)
+{
+    unsigned m = 0;
+    if (ray_flags & RT_RAY_SHADOW) m |= RG_NO_SHADOW;
+    if (ray_flags & RT_RAY_CAMERA) m |= RG_NO_IMAGE;
+    if (ray_flags & RT_RAY_REFLECT) m |= RG_NO_REFLECTION;
+    return m;
+}
+
+/* A query for ray within (tmin, ...). */
+static inline void query_init(Query *q, const RtAccel *a, const RtRay *ray, double tmin,
+                              unsigned flags)
 {
     q->a = a;
     q->o = ray->o;
     q->d = ray->d;
     q->tmin = tmin;
-    q->skip = rt_skip_mask(flags);
+    q->skip = skip_mask(flags);
     q->found = false;
     q->best_pxf = NULL;
     q->tests = 0;
-    q->any = any;
     q->best_direct = NULL;
+    q->xf_last = NULL;
 }
 
 bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, unsigned flags)
 {
     Query q;
-    query_init(&q, a, ray, tmin, flags, true);
+    query_init(&q, a, ray, tmin, flags);
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;
     uint64_t visits = 0;
     for (int i = 0; i < a->nunbounded && !q.found; i++)
         test_entry(&q, &a->unbounded[i], &tmax);
-    if (!q.found)
-        visits = rt_bvh_traverse(&a->bvh, ray->o, ray->d, tmin, &tmax, leaf_fn, &q);
+    if (!q.found) {
+        RtBvhRay r;
+        rt_bvh_ray_init(&r, ray->o, ray->d);
+        visits = rt_bvh_walk(&a->bvh, &r, tmin, &tmax, leaf_any, &q);
+    }
     count_query(a, &q, visits);
     return q.found;
 }
@@ -292,12 +366,14 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
                   RtHit *hit)
 {
     Query q;
-    query_init(&q, a, ray, tmin, flags, false);
+    query_init(&q, a, ray, tmin, flags);
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
     for (int i = 0; i < a->nunbounded; i++)
         test_entry(&q, &a->unbounded[i], &tmax);
-    uint64_t visits = rt_bvh_traverse(&a->bvh, ray->o, ray->d, tmin, &tmax, leaf_fn, &q);
+    RtBvhRay r;
+    rt_bvh_ray_init(&r, ray->o, ray->d);
+    uint64_t visits = rt_bvh_walk(&a->bvh, &r, tmin, &tmax, leaf_nearest, &q);
     count_query(a, &q, visits);
 
     if (!q.found)

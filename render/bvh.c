@@ -3,9 +3,6 @@
 #include <string.h>
 #include <math.h>
 #include "render/bvh.h"
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 #define NBINS 16
 #define MAX_LEAF 4
@@ -243,6 +240,27 @@ int rt_bvh_build(RtBvh *b, const V3 *lo, const V3 *hi, int n)
     B.nnodes = 2;
     build(&B, 0, 0, n, 0);
     free(B.cen);
+    /* the children pairs in doubles for rt_bvh_walk (pairs[0] is unused: the root has none) */
+    int npairs = B.nnodes / 2;
+    b->pairs = aligned_alloc(64, ((size_t)npairs * sizeof(RtBvhPair) + 63) / 64 * 64);
+    if (!b->pairs) {
+        free(B.idx); free(B.nodes);
+        return -1;
+    }
+    memset(&b->pairs[0], 0, sizeof b->pairs[0]);
+    for (int k = 1; k < npairs; k++) {
+        RtBvhPair *p = &b->pairs[k];
+        memset(p, 0, sizeof *p);
+        for (int c = 0; c < 2; c++) {
+            const RtBvhNode *n = &B.nodes[2 * k + c];
+            for (int ax = 0; ax < 3; ax++) {
+                p->b[0][ax][c] = (double)n->bb[ax];
+                p->b[1][ax][c] = (double)n->bb[3 + ax];
+            }
+            p->idx[c] = n->idx;
+            p->count[c] = n->count;
+        }
+    }
     b->nodes = B.nodes;
     b->nnodes = B.nnodes;
     b->order = B.idx;
@@ -252,112 +270,21 @@ int rt_bvh_build(RtBvh *b, const V3 *lo, const V3 *hi, int n)
 
 void rt_bvh_free(RtBvh *b)
 {
+    free(b->pairs);
     free(b->nodes);
     free(b->order);
     memset(b, 0, sizeof *b);
 }
 
-/* Per-ray slab data: the near/far corner of each axis chosen once by the direction's sign. */
-typedef struct SlabRay {
-    double o[3], inv[3];
-    int near[3], far[3];
-#ifdef __SSE2__
-    __m128d oxy, ixy, ozz, izz;     /* the same values packed for slab2 */
-#endif
-} SlabRay;
+/* rt_bvh_traverse's leaf: the caller's function for each primitive of the leaf. */
+typedef struct CbCtx { RtBvhLeafFn fn; void *ctx; } CbCtx;
 
-#ifdef __SSE2__
-/* slab() computed two lanes at a time: the same six products (bb - o) * inv, and per axis the
- * smaller / larger of the two as near / far, which is what the sign choice in slab() picks
- * (lo <= hi and the rounding of (x - o) * inv is monotone in x). The maxima / minima of the
- * candidates do not depend on their order: no NaN can occur (inv is finite and non-zero, see
- * rt_bvh_traverse). Returns the same value as slab(). */
-static inline double slab2(const RtBvhNode *n, const SlabRay *r, double tmin, double tmax)
+static bool cb_leaf(void *ctx, const uint32_t *prims, uint32_t count, double *tmax)
 {
-    __m128 v0 = _mm_loadu_ps(&n->bb[0]);                /* lx ly lz hx */
-    __m128 v1 = _mm_loadu_ps(&n->bb[2]);                /* lz hx hy hz */
-    __m128d lxy = _mm_cvtps_pd(v0);
-    __m128d hxy = _mm_cvtps_pd(_mm_shuffle_ps(v1, v1, _MM_SHUFFLE(3, 3, 2, 1)));
-    __m128d lhz = _mm_cvtps_pd(_mm_shuffle_ps(v1, v1, _MM_SHUFFLE(3, 3, 3, 0)));
-    __m128d a = _mm_mul_pd(_mm_sub_pd(lxy, r->oxy), r->ixy);
-    __m128d b = _mm_mul_pd(_mm_sub_pd(hxy, r->oxy), r->ixy);
-    __m128d z = _mm_mul_pd(_mm_sub_pd(lhz, r->ozz), r->izz);   /* t_lo_z, t_hi_z */
-    __m128d zs = _mm_shuffle_pd(z, z, 1);
-    __m128d nxy = _mm_min_pd(a, b), fxy = _mm_max_pd(a, b);
-    __m128d nz = _mm_min_sd(z, zs), fz = _mm_max_sd(z, zs);
-    __m128d n2 = _mm_max_pd(nxy, _mm_unpacklo_pd(nz, _mm_set_sd(tmin)));
-    __m128d f2 = _mm_min_pd(fxy, _mm_unpacklo_pd(fz, _mm_set_sd(tmax)));
-    double t0 = _mm_cvtsd_f64(_mm_max_sd(n2, _mm_unpackhi_pd(n2, n2)));
-    double t1 = _mm_cvtsd_f64(_mm_min_sd(f2, _mm_unpackhi_pd(f2, f2)));
-    return t0 <= t1 ? t0 : HUGE_VAL;
-}
-#endif
-
-/* Returns the entry distance, or HUGE_VAL on a miss. */
-static inline double slab(const RtBvhNode *n, const SlabRay *r, double tmin, double tmax)
-{
-    double tnx = (n->bb[r->near[0]] - r->o[0]) * r->inv[0];
-    double tny = (n->bb[r->near[1]] - r->o[1]) * r->inv[1];
-    double tnz = (n->bb[r->near[2]] - r->o[2]) * r->inv[2];
-    double tfx = (n->bb[r->far[0]] - r->o[0]) * r->inv[0];
-    double tfy = (n->bb[r->far[1]] - r->o[1]) * r->inv[1];
-    double tfz = (n->bb[r->far[2]] - r->o[2]) * r->inv[2];
-    double a = tnx > tny ? tnx : tny, b = tnz > tmin ? tnz : tmin;
-    double c = tfx < tfy ? tfx : tfy, d = tfz < tmax ? tfz : tmax;
-    double t0 = a > b ? a : b, t1 = c < d ? c : d;
-    return t0 <= t1 ? t0 : HUGE_VAL;
-}
-
-static inline uint64_t walk(const RtBvh *b, const SlabRay *srp, double tmin, double *tmax,
-                            RtBvhLeafFn fn, void *ctx, const int packed)
-{
-#ifdef __SSE2__
-#define SLAB(nd) (packed ? slab2((nd), srp, tmin, *tmax) : slab((nd), srp, tmin, *tmax))
-#else
-#define SLAB(nd) slab((nd), srp, tmin, *tmax)
-#endif
-    const RtBvhNode *nodes = b->nodes;
-    uint32_t stack[128];
-    double stack_t[128];
-    int sp = 0;
-    uint64_t visits = 1;
-    if (SLAB(&nodes[0]) == HUGE_VAL)
-        return visits;
-    uint32_t cur = 0;
-    for (;;) {
-        const RtBvhNode *n = &nodes[cur];
-        if (n->count) {
-            for (uint32_t i = 0; i < n->count; i++)
-                fn(ctx, b->order[n->idx + i], tmax);
-        } else {
-            uint32_t l = n->idx, r = n->idx + 1;
-            double tl = SLAB(&nodes[l]);
-            double tr = SLAB(&nodes[r]);
-            visits += 2;
-            if (tl != HUGE_VAL) {
-                if (tr != HUGE_VAL) {
-                    if (tr < tl) { uint32_t s = l; l = r; r = s; double st = tl; tl = tr; tr = st; }
-                    if (sp < 128) { stack[sp] = r; stack_t[sp] = tr; sp++; }
-                }
-                cur = l;
-                continue;
-            }
-            if (tr != HUGE_VAL) {
-                cur = r;
-                continue;
-            }
-        }
-        /* pop, skipping nodes now beyond the nearest hit */
-        for (;;) {
-            if (sp == 0)
-                return visits;
-            sp--;
-            if (stack_t[sp] <= *tmax)
-                break;
-        }
-        cur = stack[sp];
-    }
-#undef SLAB
+    const CbCtx *c = ctx;
+    for (uint32_t i = 0; i < count; i++)
+        c->fn(c->ctx, prims[i], tmax);
+    return false;
 }
 
 uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
@@ -365,32 +292,10 @@ uint64_t rt_bvh_traverse(const RtBvh *b, V3 o, V3 d, double tmin, double *tmax,
 {
     if (b->nnodes == 0)
         return 0;
-    SlabRay sr;
-    double org[3] = {o.x, o.y, o.z};
-    double dir[3] = {d.x, d.y, d.z};
-    for (int i = 0; i < 3; i++) {
-        double v = dir[i];
-        if (v == 0.0) v = 1e-300;            /* keeps 0 * inf out of the slab test */
-        sr.o[i] = org[i];
-        sr.inv[i] = 1.0 / v;
-        sr.near[i] = v >= 0 ? i : 3 + i;
-        sr.far[i] = v >= 0 ? 3 + i : i;
-    }
-#ifdef __SSE2__
-    /* the packed test needs finite, non-zero 1/v on every axis (no 0 * inf): otherwise the
-     * scalar one, whose comparisons settle NaNs in their own way */
-    bool ok = isfinite(sr.o[0]) && isfinite(sr.o[1]) && isfinite(sr.o[2]) &&
-              isfinite(sr.inv[0]) && isfinite(sr.inv[1]) && isfinite(sr.inv[2]) &&
-              sr.inv[0] != 0.0 && sr.inv[1] != 0.0 && sr.inv[2] != 0.0;
-    if (ok) {
-        sr.oxy = _mm_set_pd(sr.o[1], sr.o[0]);
-        sr.ixy = _mm_set_pd(sr.inv[1], sr.inv[0]);
-        sr.ozz = _mm_set1_pd(sr.o[2]);
-        sr.izz = _mm_set1_pd(sr.inv[2]);
-        return walk(b, &sr, tmin, tmax, fn, ctx, 1);
-    }
-#endif
-    return walk(b, &sr, tmin, tmax, fn, ctx, 0);
+    RtBvhRay r;
+    rt_bvh_ray_init(&r, o, d);
+    CbCtx c = {fn, ctx};
+    return rt_bvh_walk(b, &r, tmin, tmax, cb_leaf, &c);
 }
 
 static inline bool contains(const RtBvhNode *n, const double p[3])

@@ -7,21 +7,30 @@
 #include "render/bvh.h"
 #include "render/mesh.h"
 
+/* The primitive kinds' operations by kind (NULL for CSG kinds); inline for the hot paths. */
+static const RtShapeOps *const shape_table[RG__KIND_COUNT] = {
+    [RG_SPHERE] = &rt_shape_sphere,
+    [RG_BOX] = &rt_shape_box,
+    [RG_PLANE] = &rt_shape_plane,
+    [RG_CYLINDER] = &rt_shape_cone,
+    [RG_CONE] = &rt_shape_cone,
+    [RG_DISC] = &rt_shape_disc,
+    [RG_QUADRIC] = &rt_shape_quadric,
+    [RG_TORUS] = &rt_shape_torus,
+    [RG_MESH] = &rt_shape_mesh,                  /* meshes issue (render/mesh.h) */
+    [RG_TRIANGLE] = &rt_shape_triangle,
+    [RG_SMOOTH_TRIANGLE] = &rt_shape_triangle,
+    [RG_POLYGON] = &rt_shape_polygon,
+};
+
+static inline const RtShapeOps *shape_ops(RgKind k)
+{
+    return (unsigned)k < RG__KIND_COUNT ? shape_table[k] : NULL;
+}
+
 const RtShapeOps *rt_shape_ops(RgKind k)
 {
-    switch (k) {
-    case RG_SPHERE: return &rt_shape_sphere;
-    case RG_BOX: return &rt_shape_box;
-    case RG_PLANE: return &rt_shape_plane;
-    case RG_CYLINDER: case RG_CONE: return &rt_shape_cone;
-    case RG_DISC: return &rt_shape_disc;
-    case RG_QUADRIC: return &rt_shape_quadric;
-    case RG_TORUS: return &rt_shape_torus;
-    case RG_MESH: return &rt_shape_mesh;                  /* meshes issue (render/mesh.h) */
-    case RG_TRIANGLE: case RG_SMOOTH_TRIANGLE: return &rt_shape_triangle;
-    case RG_POLYGON: return &rt_shape_polygon;
-    default: return NULL;
-    }
+    return shape_ops(k);
 }
 
 unsigned rt_skip_mask(unsigned ray_flags)
@@ -98,7 +107,7 @@ static void collect_nodes(const RgObject *o, PtrList *l, int depth)
 {
     if (!o || depth > 200)
         return;
-    if (!rt_shape_ops(o->kind) && o->nkids >= KID_INDEX_MIN) {
+    if (!shape_ops(o->kind) && o->nkids >= KID_INDEX_MIN) {
         if (l->n == l->cap) {
             int nc = l->cap ? l->cap * 2 : 16;
             const RgObject **nv = realloc(l->v, (size_t)nc * sizeof *nv);
@@ -296,7 +305,7 @@ bool rt_obj_inside(const RtGeomCtx *g, const RgObject *o, bool inv, V3 p)
     if (o->xf)
         p = xf_inv_point(o->xf, p);
     inv = inv != ((o->flags & RG_INVERSE) != 0);
-    const RtShapeOps *ops = rt_shape_ops(o->kind);
+    const RtShapeOps *ops = shape_ops(o->kind);
     if (ops)
         return ops->inside(o, p) != inv;
     bool if0, ir;
@@ -403,7 +412,7 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
         ld = xf_inv_dir(o->xf, rd);
     }
     inv = inv != ((o->flags & RG_INVERSE) != 0);
-    const RtShapeOps *ops = rt_shape_ops(o->kind);
+    const RtShapeOps *ops = shape_ops(o->kind);
     if (ops) {
         RtRoot r[RT_SH_MAX_ROOTS];
         (*tests)++;
@@ -425,6 +434,105 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
         il_push(out, loc.v[i].t, to_parent_normal(o, loc.v[i].n), loc.v[i].obj, loc.v[i].sub);
     }
     il_free(&loc);
+}
+
+/* ---- the nearest hit of a small CSG node over plain primitives, lazily ------------------
+ * What csg_collect + the choice in rt_obj_nearest give, for a node whose children (fewer than
+ * KID_INDEX_MIN, so never indexed) are primitives without clipped_by / bounded_by: the roots of
+ * all children in the order csg_collect lists them, then, in increasing t (list order among
+ * equal t), the first that csg_collect would keep and o's clip lets through. Only the roots up
+ * to that one get inside tests, and only that one a normal. */
+
+#define FLAT_MAX (KID_INDEX_MIN * RT_SH_MAX_ROOTS)
+
+static bool flat_kids(const RgObject *o)
+{
+    if (o->nkids <= 0 || o->nkids >= KID_INDEX_MIN)
+        return false;
+    for (int i = 0; i < o->nkids; i++) {
+        const RgObject *k = o->kids[i];
+        if (!shape_ops(k->kind) || k->nclip || k->nbound)
+            return false;
+    }
+    return true;
+}
+
+/* Whether csg_collect keeps kid i's hit at p (o's local space). */
+static bool flat_keep(const RtGeomCtx *g, const RgObject *o, int mode, bool if0, bool ir,
+                      unsigned skip, int i, V3 p)
+{
+    if (mode == M_UNION)
+        return true;
+    for (int j = 0; j < o->nkids; j++) {
+        if (j == i)
+            continue;
+        const RgObject *kj = o->kids[j];
+        bool jinv = j == 0 ? if0 : ir;
+        if (mode == M_ISECT) {
+            if (!rt_obj_inside(g, kj, jinv, p))
+                return false;
+        } else if (!(kj->flags & skip) && rt_obj_inside(g, kj, jinv, p)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* ro, rd: o's parent space; lo, ld: o's local space. */
+static bool flat_nearest(const RtGeomCtx *g, const RgObject *o, int mode, bool if0, bool ir,
+                         V3 ro, V3 rd, V3 lo, V3 ld, double tmin, double tmax, unsigned skip,
+                         RtIsect *best, uint64_t *tests)
+{
+    double ts[FLAT_MAX];
+    int kid[FLAT_MAX], sub[FLAT_MAX];
+    int n = 0;
+    for (int i = 0; i < o->nkids; i++) {
+        const RgObject *k = o->kids[i];
+        if (mode != M_ISECT && (k->flags & skip))
+            continue;
+        V3 klo = lo, kld = ld;
+        if (k->xf) {
+            klo = xf_inv_point(k->xf, lo);
+            kld = xf_inv_dir(k->xf, ld);
+        }
+        const RtShapeOps *ops = shape_ops(k->kind);
+        RtRoot r[RT_SH_MAX_ROOTS];
+        (*tests)++;
+        int nr = ops->isect(k, klo, kld, d_max(tmin, ops->tol), tmax, r);
+        for (int j = 0; j < nr; j++) {
+            ts[n] = r[j].t;
+            kid[n] = i;
+            sub[n] = r[j].sub;
+            n++;
+        }
+    }
+    unsigned done = 0;                 /* n <= FLAT_MAX <= 32 */
+    for (;;) {
+        int m = -1;
+        for (int c = 0; c < n; c++)
+            if (!(done & (1u << c)) && (m < 0 || ts[c] < ts[m]))
+                m = c;
+        if (m < 0)
+            return false;
+        done |= 1u << m;
+        if (!flat_keep(g, o, mode, if0, ir, skip, kid[m], v3_madd(lo, ld, ts[m])))
+            continue;
+        if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, ts[m])))
+            continue;
+        const RgObject *k = o->kids[kid[m]];
+        V3 klo = lo, kld = ld;
+        if (k->xf) {
+            klo = xf_inv_point(k->xf, lo);
+            kld = xf_inv_dir(k->xf, ld);
+        }
+        bool kinv = (kid[m] == 0 ? if0 : ir) != ((k->flags & RG_INVERSE) != 0);
+        V3 nn = to_parent_normal(k, shape_ops(k->kind)->normal(k, v3_madd(klo, kld, ts[m]), sub[m]));
+        best->t = ts[m];
+        best->n = to_parent_normal(o, kinv ? v3_neg(nn) : nn);
+        best->obj = k;
+        best->sub = sub[m];
+        return true;
+    }
 }
 
 typedef struct NearQ {
@@ -461,7 +569,7 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
         ld = xf_inv_dir(o->xf, rd);
     }
     bool inv = (o->flags & RG_INVERSE) != 0;
-    const RtShapeOps *ops = rt_shape_ops(o->kind);
+    const RtShapeOps *ops = shape_ops(o->kind);
     if (ops) {
         RtRoot r[RT_SH_MAX_ROOTS];
         (*tests)++;
@@ -509,6 +617,8 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
             best->n = to_parent_normal(o, best->n);
         return found;
     }
+    if (flat_kids(o))
+        return flat_nearest(g, o, mode, if0, ir, ro, rd, lo, ld, tmin, tmax, skip, best, tests);
     IsList loc;
     il_init(&loc);
     csg_collect(g, o, inv, lo, ld, tmin, tmax, skip, &loc, tests);
@@ -568,7 +678,7 @@ static bool local_bounds(const RgObject *o, V3 *lo, V3 *hi)
 {
     if (o->flags & RG_INVERSE)
         return false;
-    const RtShapeOps *ops = rt_shape_ops(o->kind);
+    const RtShapeOps *ops = shape_ops(o->kind);
     if (ops)
         return ops->bounds(o, lo, hi);
     bool any = false;

@@ -1,4 +1,4 @@
-/* pat_tiling.c — POV-Ray 3.7's `tiling N` pattern (J. Grimbert's tilings of the x-z plane, 1..24): value per tile type with a bevel towards the edges. */
+/* pat_tiling.c — POV-Ray 3.7's `tiling N` pattern (tilings of the x-z plane 1..24, Penrose 26 and 27): value per tile type with a bevel towards the edges. */
 #include "render/pattern.h"
 
 #include <math.h>
@@ -532,9 +532,121 @@ static double tl_dodeca_hex_n(TlP p, int five)
     return v / (five ? 5.0 : 3.0);
 }
 
+
+/* 26 and 27: Penrose tilings, kites and darts (P2) or rhombs (P3), by recursive deflation of
+ * half-tiles (triangles) down to the level where the point lies, the centre of the plane being
+ * the centre of the five-fold star. Degrees as constants of the golden triangles. */
+#define PN_PHI 1.6180339887498948482
+#define PN_INVPHI 0.61803398874989484820
+#define PN_SQRPHI 2.6180339887498948482
+#define PN_INVSQRPHI 0.38196601125010515180
+#define PN_S36 0.58778525229247312917
+#define PN_C36 0.80901699437494742410
+#define PN_S72 0.95105651629515357212
+#define PN_C72 0.30901699437494742410
+#define PN_S108 PN_S72
+#define PN_C108 (-PN_C72)
+#define PN_S144 PN_S36
+#define PN_C144 (-PN_C36)
+#define PN_TAN72 3.0776835371752534026
+#define PN_TAN108 (-PN_TAN72)
+#define PN_TAN144 (-0.72654252800536088590)
+#define PN_COS18 PN_S72
+#define PN_EPS 1e-6
+
+static double tl_max3(double a, double b, double c) { return tl_max(a, tl_max(b, c)); }
+
+static double pn_dart(double x, double z, int depth, int rhombs);
+
+/* half kite: apex at the origin, axis along +x, long edge to <1, 0> */
+static double pn_kite(double x, double z, int depth, int rhombs)
+{
+    z = fabs(z);
+    if (depth > 0) {
+        if (z < (x - PN_INVPHI) * PN_TAN144)
+            return pn_dart(x * PN_PHI, z * PN_PHI, depth - 1, rhombs);
+        x -= PN_C36;
+        z -= PN_S36;
+        return pn_kite((x * PN_C108 - z * PN_S108) * PN_PHI, (z * PN_C108 + x * PN_S108) * PN_PHI,
+                       depth - 1, rhombs);
+    }
+    if (rhombs) {
+        if (z < (x - PN_INVPHI) * PN_TAN72) {
+            double a = fabs(PN_S72 * (x - PN_INVPHI) - PN_C72 * z) * 5.55;
+            double b = fabs(PN_S108 * (x - 1) - PN_C108 * z) * 5.55;
+            return tl_max3(1.0 - a / 2, 1.0 - b / 2, 0.5 + PN_EPS);
+        }
+        double a = fabs(z) * 5.55;
+        double b = fabs(PN_S72 * (x - PN_INVPHI) - PN_C72 * z) * 5.55;
+        return tl_min(tl_max3(0.5 - a / 2, 0.5 - b / 2, 0.0), 0.5 - PN_EPS);
+    }
+    double a = fabs(PN_S36 * x - PN_C36 * z) * 4.46;
+    double b = fabs(PN_S108 * (x - 1) - PN_C108 * z) * 4.46;
+    return tl_min(tl_max3(0.5 - a / 2, 0.5 - b / 2, 0.0), 0.5 - PN_EPS);
+}
+
+/* half dart */
+static double pn_dart(double x, double z, int depth, int rhombs)
+{
+    z = fabs(z);
+    if (depth > 0) {
+        if (z < (x - PN_INVPHI) * PN_TAN108)
+            return pn_kite((x * PN_C36 + z * PN_S36) * PN_PHI, (z * PN_C36 - x * PN_S36) * PN_PHI,
+                           depth - 1, rhombs);
+        x -= 1;
+        return pn_dart((x * PN_C144 + z * PN_S144) * PN_PHI, (z * PN_C144 - x * PN_S144) * PN_PHI,
+                       depth - 1, rhombs);
+    }
+    if (rhombs) {
+        double a = fabs(PN_S36 * x - PN_C36 * z) * 5.55;
+        double b = fabs(PN_S144 * (x - 1) - PN_C144 * z) * 5.55;
+        return tl_min(tl_max3(0.5 - a / 2, 0.5 - b / 2, 0.0), 0.5 - PN_EPS);
+    }
+    double a = fabs(z) * 4.46;
+    double b = fabs(PN_S144 * (x - 1) - PN_C144 * z) * 4.46;
+    return tl_max3(1.0 - a / 2, 1.0 - b / 2, 0.5 + PN_EPS);
+}
+
+static double tl_penrose(TlP p, int rhombs, int sun)
+{
+    double x = p.x, z = p.z;
+    double r = sqrt(x * x + z * z);
+    if (r <= 1e-10)
+        return 1.0;
+    z = fabs(z);                            /* mirror and five-fold symmetry */
+    if (x < r * PN_C36) {
+        double s = x < r * PN_C108 ? PN_S144 : PN_S72;
+        double c = x < r * PN_C108 ? PN_C144 : PN_C72;
+        double rx = x * c + z * s, rz = z * c - x * s;
+        x = rx;
+        z = fabs(rz);
+    }
+    if (rhombs) {
+        x *= PN_INVPHI;
+        z *= PN_INVPHI;
+    }
+    double dist = fabs(PN_S108 * x - PN_C108 * z) / PN_COS18;
+    int depth = dist > 1.0 ? (int)ceil(log(dist) / log(PN_SQRPHI)) : 0;   /* (0 for dist <= 1) */
+    double k = pow(PN_INVSQRPHI, depth);
+    x *= k;
+    z *= k;
+    if (depth % 2) {
+        double rx = x * PN_C36 + z * PN_S36, rz = z * PN_C36 - x * PN_S36;
+        x = rx;
+        z = fabs(rz);
+    }
+    depth *= 2;
+    if (sun) {
+        depth += 1;
+        x *= PN_INVPHI;
+        z *= PN_INVPHI;
+    }
+    return pn_kite(x, z, depth, rhombs);
+}
+
 int rt_tiling_supported(int type)
 {
-    return type >= 1 && type <= 24;
+    return type >= 1 && type <= 27 && type != 25;
 }
 
 double rt_tiling_value(int type, V3 pt)
@@ -565,6 +677,8 @@ double rt_tiling_value(int type, V3 pt)
     case 22: return tl_dodeca_tri(p);
     case 23: return tl_dodeca_hex_n(p, 0);
     case 24: return tl_dodeca_hex_n(p, 1);
+    case 26: return tl_penrose(p, 0, 0);
+    case 27: return tl_penrose(p, 1, 0);
     default: return 0.0;
     }
 }

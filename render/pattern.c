@@ -999,6 +999,12 @@ static RgColor pt_pattern_color(const RgPigment *pig, V3 world_point, const RtPa
         return pig->color;
     /* uv_mapping wrapper (one sub-pigment, evaluated at <u, v, 0>) */
     world_point = pt_uv_point(&pp->pat, world_point, ctx);
+    RtPatCtx uvc;
+    if (pp->pat.uv_mapping && ctx && ctx->hit) {
+        uvc = *ctx;
+        uvc.uv_mapped = 1;
+        ctx = &uvc;
+    }
     if (pp->pat.kind == RT_PAT_AVERAGE) {
         RgColor sum = black;
         double wsum = 0.0;
@@ -1248,6 +1254,12 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
 
     if (p->uv_mapping && np->nsub > 0) {        /* uv_mapping: the entry at <u, v, 0> */
         V3 uv = pt_uv_point(p, ep, ctx);
+        RtPatCtx uvc;
+        if (ctx && ctx->hit) {
+            uvc = *ctx;
+            uvc.uv_mapped = 1;
+            ctx = &uvc;
+        }
         if (!np->uv_texture)
             return v3_norm(pt_perturb(np->sub[0], uv, n, ctx, depth + 1));
         n = pt_normal_in(nrm, np, n);

@@ -161,6 +161,8 @@ typedef struct RtPatCtx {
      * (RgPigment.xf of an RG_PIG_IMAGE pigment being evaluated), NULL = identity / unknown */
     const Xform *pat_xf;
 #define RT_PATCTX_PAT_XF 1
+    int uv_mapped;          /* the pattern point is the hit's <u, v, 0> (inside a uv_mapping wrapper) */
+#define RT_PATCTX_UV_MAPPED 1
 } RtPatCtx;
 
 /* slope { [point_at] V [, lo, hi] [altitude A [, alo, ahi]] } as POV's parser prepares it.
@@ -183,7 +185,7 @@ int rt_pattern_discrete_count(RtPatKind kind);
 int rt_warp_black_hole_fixup(RtWarp *w);
 
 /* tiling N (render/pat_tiling.c): the value of tiling pattern `type` at pattern-space point p
- * (the x-z plane); rt_tiling_supported says which types are implemented (1..24). */
+ * (the x-z plane); rt_tiling_supported says which types are implemented (1..24, 26, 27). */
 double rt_tiling_value(int type, V3 p);
 int rt_tiling_supported(int type);
 

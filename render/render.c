@@ -99,6 +99,8 @@ static void left_out_add(char *buf, size_t cap, const char *what)
 typedef struct Job {
     const RtCtx *c;
     RtEncode enc;
+    int srgb_fast;          /* enc is the plain sRGB rule: srgb (below) encodes (0.0031308, 1) */
+    RtSrgbTable *srgb;
     float *out;
     int ntx, nty, ntiles;
     int next;               /* next tile to take (under lock) */
@@ -139,7 +141,9 @@ static void write_tile(Job *j, const RtTile *tl, const double *lin)
             for (int k = 0; k < 3; k++) {
                 if (v[k] != last_in[k]) {
                     last_in[k] = v[k];
-                    last_out[k] = (float)rt_encode(&j->enc, v[k]);
+                    last_out[k] = j->srgb_fast && v[k] > 0.0031308 && v[k] < 1.0
+                                      ? rt_srgb_float(j->srgb, v[k])
+                                      : (float)rt_encode(&j->enc, v[k]);
                 }
                 d[k] = last_out[k];
             }
@@ -252,6 +256,14 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     memset(&j, 0, sizeof j);
     j.c = &c;
     rt_encode_setup(scene, opt, &j.enc);
+    /* rt_encode's sRGB branch (no legacy pass-through, no assumed_gamma, no file_gamma) */
+    if (!j.enc.none && j.enc.work_gamma == 1.0 && !(j.enc.file_gamma > 0.0)) {
+        j.srgb = malloc(sizeof *j.srgb);
+        if (j.srgb) {
+            rt_srgb_init(j.srgb);
+            j.srgb_fast = 1;
+        }
+    }
     j.out = out;
     j.ntx = (c.width + RT_TILE - 1) / RT_TILE;
     j.nty = (c.height + RT_TILE - 1) / RT_TILE;
@@ -272,6 +284,7 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
 
     Worker *wk = calloc((size_t)nthreads, sizeof *wk);
     if (!wk) {
+        free(j.srgb);
         pthread_mutex_destroy(&j.lock);
         rt_accel_free(accel);
         free(lpre);
@@ -323,6 +336,7 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     st.trace_seconds = t2 - t1;
     int cancelled = j.cancelled;
     free(wk);
+    free(j.srgb);
     pthread_mutex_destroy(&j.lock);
     rt_accel_free(accel);
     free(lpre);

@@ -37,4 +37,15 @@ typedef struct RtStats {
  * the same bytes for any thread count. Returns 0, or -1 when cancelled. */
 int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *stats);
 
+/* added 2026-12-14: the sRGB transfer rounded to float, fast and exact. rt_srgb_float(t, v)
+ * returns exactly (float)(1.055 * pow(v, 1.0 / 2.4) - 0.055) for 0.0031308 < v < 1 (what
+ * rt_render writes for such a value under the sRGB rule), from a piecewise cubic whose
+ * rounding is checked, with pow for the rare undecided cases; other v as the sRGB rule. */
+#define RT_SRGB_SEG_BITS 6
+typedef struct RtSrgbTable {
+    double seg[9 << RT_SRGB_SEG_BITS][6];  /* per segment: cubic in s, centre, 1 / half-width */
+} RtSrgbTable;
+void rt_srgb_init(RtSrgbTable *t);
+float rt_srgb_float(const RtSrgbTable *t, double v);
+
 #endif

@@ -91,7 +91,9 @@ enum {
     RG_NO_REFLECTION = 1u << 5,
     RG_DOUBLE_ILLUMINATE = 1u << 6,
     RG_STURM        = 1u << 7,
-    RG_HOLLOW_SET   = 1u << 8    /* hollow was given explicitly (on or off) */
+    RG_HOLLOW_SET   = 1u << 8,   /* hollow was given explicitly (on or off) */
+    RG_UV_MAPPING   = 1u << 9    /* added 2026-12-14 (H17): object-level uv_mapping given: the
+                                  * textures given after it are uv-mapped (eval only) */
 };
 
 typedef struct RgObject RgObject;

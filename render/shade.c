@@ -402,7 +402,7 @@ static int tmap_pick(const RgTexture *tex, const RtHit *hit, V3 p, V3 n, V3 dir,
 {
     const RtTextureMap *m = tex->tmap;
     V3 q = m->xf ? xf_inv_point(m->xf, p) : p;
-    RtPatCtx pc = {1, n, p, 1, dir, hit, fp};
+    RtPatCtx pc = {1, n, p, 1, dir, hit, fp, NULL, 0};
     double v = rt_pattern_eval_ctx(&m->pat, q, &pc);
     if (rt_pattern_discrete_count(m->pat.kind) > 0) {
         int i = (int)v;
@@ -467,7 +467,7 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
          ly = ly->next_layer) {
         V3 n = rawn;
         if (ly->normal && ly->normal->pattern) {     /* POV's Perturb_Normal, per layer */
-            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d, hit, fp};
+            RtPatCtx nctx = {1, rawn, hit->p, 1, ray->r.d, hit, fp, NULL, 0};
             n = rt_normal_perturb(ly->normal, hit->p, rawn, &nctx);
         }
         if (nlayers == 0)

@@ -55,4 +55,51 @@ bool rt_obj_bounds_parent(const RgObject *o, V3 *lo, V3 *hi);
 /* Bounds of the box lo..hi mapped through xf (lo/hi updated in place). */
 void rt_xform_bounds(const Xform *xf, V3 *lo, V3 *hi);
 
+/* ---- added 2026-12-14: the sphere and plane root arithmetic, shared by shape_sphere.c,
+ * shape_plane.c and accel.c's inlined leaf tests (so both give bit-identical roots). ---- */
+
+#include "render/tolerance.h"
+
+/* Roots of the sphere (centre c, radius r) with tmin < t < tmax, nearer first; returns 0..2. */
+static inline int rt_sphere_roots(V3 c, double r, V3 ro, V3 rd, double tmin, double tmax,
+                                  double t[2])
+{
+    V3 oc = v3_sub(ro, c);
+    double a = v3_dot(rd, rd);
+    if (a == 0.0)
+        return 0;
+    double tc = -v3_dot(oc, rd) / a;              /* closest approach */
+    V3 pc = v3_madd(oc, rd, tc);                  /* no cancellation: measured at closest point */
+    double h2 = (r * r - v3_dot(pc, pc)) / a;
+    if (h2 < 0.0)
+        return 0;
+    double h = sqrt(h2);
+    int n = 0;
+    double t0 = tc - h, t1 = tc + h;
+    if (t0 > tmin && t0 < tmax) t[n++] = t0;
+    if (t1 > tmin && t1 < tmax && h > 0.0) t[n++] = t1;
+    return n;
+}
+
+/* The root of the plane n . p = dist with tmin < t < tmax (0 or 1 of them). */
+static inline int rt_plane_root(V3 n, double dist, V3 ro, V3 rd, double tmin, double tmax,
+                                double *t)
+{
+    double dn = v3_dot(n, rd);
+    /* parallel (POV: |n.d| < EPSILON) when |dn| <= TOL_EPSILON * |n| |rd|. sqrt(x) <= max(x, 1)
+     * holds after rounding too, and rounding is monotone: a |dn| above TOL_EPSILON times the
+     * product of those bounds is above the exact test's threshold, without the two roots */
+    double nn = v3_dot(n, n), dd = v3_dot(rd, rd);
+    if (!(fabs(dn) > TOL_EPSILON * ((nn > 1.0 ? nn : 1.0) * (dd > 1.0 ? dd : 1.0)))) {
+        double len = sqrt(nn) * sqrt(dd);
+        if (fabs(dn) <= TOL_EPSILON * len)
+            return 0;
+    }
+    double tt = (dist - v3_dot(n, ro)) / dn;
+    if (!(tt > tmin && tt < tmax))
+        return 0;
+    *t = tt;
+    return 1;
+}
+
 #endif

@@ -4,21 +4,8 @@
 
 static int pl_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
-    V3 n = o->u.plane.normal;
-    double dn = v3_dot(n, rd);
-    /* parallel (POV: |n.d| < EPSILON) when |dn| <= TOL_EPSILON * |n| |rd|. sqrt(x) <= max(x, 1)
-     * holds after rounding too, and rounding is monotone: a |dn| above TOL_EPSILON times the
-     * product of those bounds is above the exact test's threshold, without the two roots */
-    double nn = v3_dot(n, n), dd = v3_dot(rd, rd);
-    if (!(fabs(dn) > TOL_EPSILON * ((nn > 1.0 ? nn : 1.0) * (dd > 1.0 ? dd : 1.0)))) {
-        double len = sqrt(nn) * sqrt(dd);
-        if (fabs(dn) <= TOL_EPSILON * len)
-            return 0;
-    }
-    double t = (o->u.plane.dist - v3_dot(n, ro)) / dn;
-    if (!(t > tmin && t < tmax))
+    if (!rt_plane_root(o->u.plane.normal, o->u.plane.dist, ro, rd, tmin, tmax, &out[0].t))
         return 0;
-    out[0].t = t;
     out[0].sub = 0;
     return 1;
 }

@@ -4,21 +4,12 @@
 
 static int sph_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
-    V3 oc = v3_sub(ro, o->u.sphere.center);
-    double a = v3_dot(rd, rd);
-    if (a == 0.0)
-        return 0;
-    double tc = -v3_dot(oc, rd) / a;              /* closest approach */
-    V3 pc = v3_madd(oc, rd, tc);                  /* no cancellation: measured at closest point */
-    double r = o->u.sphere.radius;
-    double h2 = (r * r - v3_dot(pc, pc)) / a;
-    if (h2 < 0.0)
-        return 0;
-    double h = sqrt(h2);
-    int n = 0;
-    double t0 = tc - h, t1 = tc + h;
-    if (t0 > tmin && t0 < tmax) { out[n].t = t0; out[n].sub = 0; n++; }
-    if (t1 > tmin && t1 < tmax && h > 0.0) { out[n].t = t1; out[n].sub = 0; n++; }
+    double t[2];
+    int n = rt_sphere_roots(o->u.sphere.center, o->u.sphere.radius, ro, rd, tmin, tmax, t);
+    for (int i = 0; i < n; i++) {
+        out[i].t = t[i];
+        out[i].sub = 0;
+    }
     return n;
 }
 

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 #include "lexer/source.h"
 #include "lexer/diag.h"
 #include "lexer/keywords.h"
@@ -448,6 +449,51 @@ static int dump_file(const char *path, int tokens)
     return rc;
 }
 
+/* A big file is mapped: its text matches the file, ends in a NUL, survives src_release (the
+ * pages come back from the file) and gives the same parse; a file of an exact number of pages
+ * still has its NUL. */
+static void test_mapped_source(T *t)
+{
+    for (int variant = 0; variant < 2; variant++) {
+        char path[] = "/tmp/prt_front_mapXXXXXX";
+        int fd = mkstemp(path);
+        if (fd < 0) { ok(t, 0, "mkstemp"); return; }
+        size_t want = variant ? (size_t)4096 * 400 : (size_t)1500000;
+        char *buf = malloc(want + 64);
+        size_t k = (size_t)sprintf(buf, "vertex_vectors { %d", 1);
+        while (k < want - 40) k += (size_t)sprintf(buf + k, ", <%zu,1,2>", k % 1000);
+        k += (size_t)sprintf(buf + k, " }\n");
+        while (k < want) buf[k++] = '\n';
+        FILE *fp = fdopen(fd, "wb");
+        fwrite(buf, 1, k, fp);
+        fclose(fp);
+        SrcSet *s = src_new();
+        uint32_t id;
+        int rc = src_load(s, path, &id);
+        const SrcFile *f = rc == 0 ? src_get(s, id) : NULL;
+        int same = f && f->len == k && memcmp(f->text, buf, k) == 0 && f->text[k] == '\0';
+        ok(t, same && f->map_len > 0, "a %zu-byte file is mapped, NUL-terminated", k);
+        if (f) {
+            src_release(s, id, 0, (uint32_t)k);
+            ok(t, memcmp(f->text, buf, k) == 0, "its text survives src_release");
+            Diag *d = diag_new(s, stderr);
+            Arena *a = arena_new();
+            Ast *root = NULL;
+            PrsStatus st = prs_parse(a, s, d, id, &root);
+            ok(t, st == PRS_OK && root && root->nkids == 1 && root->kids[0]->nkids == 1 &&
+                  root->kids[0]->kids[0]->kind == A_NUMLIST, "a mapped file parses (packed list)");
+            int line, col;
+            src_linecol(s, id, (uint32_t)k - 1, &line, &col);
+            ok(t, line >= 1 && memcmp(f->text, buf, k) == 0, "line lookup on a mapped file");
+            arena_free(a);
+            diag_free(d);
+        }
+        src_free(s);
+        free(buf);
+        unlink(path);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 3 && strcmp(argv[1], "--ast") == 0) return dump_file(argv[2], 0);
@@ -487,6 +533,7 @@ int main(int argc, char **argv)
         for (size_t i = 0; i < n; i++) { run_file(&t, files[i]); free(files[i]); }
         free(files);
         test_keywords(&t);
+        test_mapped_source(&t);
         test_diag(&t);
         test_generated(&t);
         test_corpus(&t, "/usr/share/povray-3.7/include", ".inc", 0);

@@ -12,6 +12,7 @@
 #include "render/shape.h"
 #include "render/roots.h"
 #include "render/tolerance.h"
+#include "render/render.h"
 
 /* ---- helpers ----------------------------------------------------------------------------- */
 
@@ -1130,6 +1131,53 @@ static void test_hit_sub(void **st)
     rt_accel_free(a);
 }
 
+/* rt_srgb_float is exactly the float of the sRGB formula (render.h), over random values of the
+ * whole range, values spread evenly in log, and the inputs whose exact result lies nearest a
+ * float rounding boundary among many tried. */
+static void test_srgb_float(void **st)
+{
+    (void)st;
+    RtSrgbTable *t = malloc(sizeof *t);
+    assert_non_null(t);
+    rt_srgb_init(t);
+    for (int i = 0; i < 3000000; i++) {
+        double v = i % 2 ? rnd_in(0.0031308, 1.0) : exp(log(0.0031308) * rnd());
+        if (i % 3 == 0)
+            v = nextafter(v, (i & 4) ? 1.0 : 0.0);
+        float want = (float)(1.055 * pow(v, 1.0 / 2.4) - 0.055);
+        if (!(v > 0.0031308 && v < 1.0))
+            continue;
+        if (rt_srgb_float(t, v) != want)
+            fail_msg("v = %.17g: %.9g, want %.9g", v, (double)rt_srgb_float(t, v), (double)want);
+    }
+    /* inputs whose result lies right at a rounding boundary of float */
+    for (int i = 0; i < 300000; i++) {
+        float f = (float)rnd_in(0.0405, 0.999);
+        double mid = 0.5 * ((double)f + (double)nextafterf(f, 2.0f));
+        double v = pow((mid + 0.055) / 1.055, 2.4);
+        for (int d = -3; d <= 3; d++, v = nextafter(v, 1.0)) {
+            if (d == -3)
+                for (int s = 0; s < 3; s++)
+                    v = nextafter(v, 0.0);
+            assert_true(rt_srgb_float(t, v) == (float)(1.055 * pow(v, 1.0 / 2.4) - 0.055));
+        }
+    }
+    /* the segment ends and the range ends */
+    for (int e = -9; e <= -1; e++)
+        for (int k = 0; k <= 64; k++) {
+            double v0 = ldexp(1.0 + k / 64.0, e);
+            for (int d = -2; d <= 2; d++) {
+                double v = v0;
+                for (int s = 0; s < (d < 0 ? -d : d); s++)
+                    v = nextafter(v, d < 0 ? 0.0 : 2.0);
+                if (!(v > 0.0031308 && v < 1.0))
+                    continue;
+                assert_true(rt_srgb_float(t, v) == (float)(1.055 * pow(v, 1.0 / 2.4) - 0.055));
+            }
+        }
+    free(t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1156,6 +1204,7 @@ int main(void)
         cmocka_unit_test_setup(test_bvh_adversarial, setup),
         cmocka_unit_test_setup(test_indexed_csg, setup),
         cmocka_unit_test_setup(test_hit_sub, setup),
+        cmocka_unit_test_setup(test_srgb_float, setup),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

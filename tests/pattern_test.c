@@ -1,4 +1,4 @@
-/* pattern_test.c — unit tests for render/noise.c, render/pattern.c and render/colormap.c. */
+/* pattern_test.c — unit tests for render/noise.c, render/pattern.c, render/colormap.c, render/pat_tiling.c and render/pat_density.c. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -203,14 +203,14 @@ static void test_slope_aoi(void **state)
     rt_pattern_init(&p, RT_PAT_SLOPE);
     assert_int_equal(rt_pattern_slope_setup(&p, v3(0, 2, 0), 0, 0, v3(0, 0, 0), 0, 0, 0), 0);
     NEAR(p.slope_len, 1.0);
-    RtPatCtx c = { 1, v3(0, 0, -1), v3(0, 0, 0), 0, v3(0, 0, 0), NULL, 0, NULL };
+    RtPatCtx c = { 1, v3(0, 0, -1), v3(0, 0, 0), 0, v3(0, 0, 0), NULL, 0, NULL, 0 };
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &c), 0.5);            /* vertical wall */
     c.normal = v3(0, 1, 0);
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &c), 1.0 - RT_PAT_EPSILON);  /* flat top */
     assert_true(rt_pattern_eval(&p, v3(0, 0, 0)) == 0.0);           /* no normal: 0 */
     assert_int_equal(rt_pattern_slope_setup(&p, v3(0, 0, 0), 0, 0, v3(0, 0, 0), 0, 0, 0), -1);
     rt_pattern_init(&p, RT_PAT_AOI);
-    RtPatCtx r = { 1, v3(0, 0, -1), v3(0, 0, 0), 1, v3(0, 0, 1), NULL, 0, NULL };
+    RtPatCtx r = { 1, v3(0, 0, -1), v3(0, 0, 0), 1, v3(0, 0, 1), NULL, 0, NULL, 0 };
     NEAR(rt_pattern_eval_ctx(&p, v3(0, 0, 0), &r), 1.0);
 }
 
@@ -311,6 +311,81 @@ static void test_normals(void **state)
     assert_true(rt_normal_perturb(NULL, v3(0, 0, 0), v3(1, 0, 0), NULL).x == 1.0);
 }
 
+
+/* tiling (render/pat_tiling.c): bevel values at known places; every type stays in [0, 1] */
+static void test_tiling(void **state)
+{
+    (void)state;
+    NEAR(rt_tiling_value(1, v3(0.5, 0, 0.5)), 0.0);     /* square centre */
+    NEAR(rt_tiling_value(1, v3(0.0, 7, 0.25)), 1.0);    /* on an edge (y is ignored) */
+    NEAR(rt_tiling_value(1, v3(0.75, 0, 0.5)), 0.5);
+    NEAR(rt_tiling_value(10, v3(0.5, 0, 1.5)), 1.0);    /* odd rows shifted by half */
+    assert_true(rt_tiling_value(3, v3(0.5, 0, 0.2)) < 0.5);  /* upward triangle: first half */
+    for (int t = 1; t <= 27; t++) {
+        if (t == 25) continue;
+        assert_true(rt_tiling_supported(t));
+        for (int i = 0; i < 400; i++) {
+            V3 p = v3(-7.3 + i * 0.0731, 0.0, 5.1 - i * 0.0527);
+            double v = rt_tiling_value(t, p);
+            assert_true(v >= 0.0 && v <= 1.0 + 1e-9);
+        }
+    }
+    assert_false(rt_tiling_supported(25));
+    assert_false(rt_tiling_supported(0));
+}
+
+/* density_file (render/pat_density.c): lookups on a 2x2x2 grid */
+static void test_density(void **state)
+{
+    (void)state;
+    static const double v[8] = { 0, 1, 0.5, 0.25, 1, 1, 0, 0 };
+    RtDensityFile d = { 2, 2, 2, 1, v };
+    NEAR(rt_density_value(&d, 0, v3(0.75, 0.25, 0.25)), 1.0);      /* voxel (1,0,0) */
+    NEAR(rt_density_value(&d, 0, v3(0.25, 0.75, 0.25)), 0.5);      /* voxel (0,1,0) */
+    NEAR(rt_density_value(&d, 0, v3(1.0, 0.5, 0.5)), 0.0);         /* outside [0,1) */
+    NEAR(rt_density_value(&d, 0, v3(-0.1, 0.5, 0.5)), 0.0);
+    /* trilinear at a voxel corner is the voxel; halfway along x mixes with the next one
+     * (the upper neighbour wraps to voxel 0, as POV-Ray does) */
+    NEAR(rt_density_value(&d, 1, v3(0.0, 0.0, 0.0)), 0.0);
+    NEAR(rt_density_value(&d, 1, v3(0.25, 0.0, 0.0)), 0.5);
+    NEAR(rt_density_value(&d, 1, v3(0.75, 0.0, 0.0)), 0.5);       /* between 1 and (wrapped) 0 */
+    double c = rt_density_value(&d, 2, v3(0.3, 0.6, 0.2));         /* tricubic: clamped */
+    assert_true(c >= 0.0 && c <= 1.0);
+    NEAR(rt_density_value(&d, 12, v3(0.25, 0.0, 0.0)), 0.5);       /* modulo 10 */
+    NEAR(rt_density_value(NULL, 1, v3(0.5, 0.5, 0.5)), 0.0);
+}
+
+/* the average pigment evaluates its pigments at its warped point */
+static void test_average_warp(void **state)
+{
+    (void)state;
+    static RtBlendEntry ramp[2] = { { 0, { 0, 0, 0, 0, 0 } }, { 1, { 1, 1, 1, 0, 0 } } };
+    RtPigmentPattern gp = { 0 };
+    rt_pattern_init(&gp.pat, RT_PAT_GRADIENT);
+    gp.cmap.n = 2;
+    gp.cmap.e = ramp;
+    RgPigment g = { 0 };
+    g.kind = RG_PIG_PATTERN;
+    g.pattern = &gp;
+    const RgPigment *subs[1] = { &g };
+    static const double w[1] = { 1.0 };
+    RtWarp wl[1];
+    rt_warp_init(&wl[0], RT_WARP_TRANSFORM);
+    xf_translate(&wl[0].xf, v3(0.25, 0, 0));
+    RtPigmentPattern ap = { 0 };
+    rt_pattern_init(&ap.pat, RT_PAT_AVERAGE);
+    ap.nsub = 1;
+    ap.sub_value = w;
+    ap.sub = subs;
+    RgPigment a = { 0 };
+    a.kind = RG_PIG_PATTERN;
+    a.pattern = &ap;
+    NEAR(rt_pigment_color(&a, v3(0.5, 0, 0)).r, 0.5);
+    ap.pat.warps = wl;
+    ap.pat.nwarps = 1;
+    NEAR(rt_pigment_color(&a, v3(0.5, 0, 0)).r, 0.25);             /* moved by the warp */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -326,6 +401,9 @@ int main(void)
         cmocka_unit_test(test_more_warps),
         cmocka_unit_test(test_average_callback),
         cmocka_unit_test(test_normals),
+        cmocka_unit_test(test_tiling),
+        cmocka_unit_test(test_density),
+        cmocka_unit_test(test_average_warp),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

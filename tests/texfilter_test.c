@@ -10,6 +10,7 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "render/accel.h"
 #include "render/img.h"
 #include "render/texfilter.h"
 
@@ -204,6 +205,48 @@ static void uv_derivatives(void **state)
     assert_float_equal(d[3], 0.1, 1e-12);
 }
 
+/* uv_mapping: a unit sphere seen head-on at <0,0,-1>; one footprint of 0.01 across is
+ * 0.01 / (2 pi) in u (longitude) and 0.01 / pi in v (latitude). Through a pigment scaled by 2
+ * (in uv space) it is half that. */
+static void uv_footprint(void **state)
+{
+    (void)state;
+    RgObject o;
+    memset(&o, 0, sizeof o);
+    o.kind = RG_SPHERE;
+    o.u.sphere.radius = 1;
+    RtHit h;
+    memset(&h, 0, sizeof h);
+    h.t = 3;
+    h.p = v3(0, 0, -1);
+    h.n = v3(0, 0, -1);
+    h.obj = &o;
+    h.sub = -1;
+    RtPatCtx c;
+    memset(&c, 0, sizeof c);
+    c.has_normal = c.has_ray = 1;
+    c.normal = v3(0, 0, -1);
+    c.ray_dir = v3(0, 0, 1);
+    c.footprint = 0.01;
+    c.hit = &h;
+    V3 a, b;
+    assert_true(rt_footprint_axes_uv(&c, NULL, &a, &b));
+    double du = 0.01 / (2 * M_PI), dv = 0.01 / M_PI;
+    V3 ua = fabs(a.x) > fabs(a.y) ? a : b, va = fabs(a.x) > fabs(a.y) ? b : a;
+    assert_float_equal(fabs(ua.x), du, 1e-6);
+    assert_float_equal(ua.y, 0.0, 1e-9);
+    assert_float_equal(fabs(va.y), dv, 1e-6);
+    assert_float_equal(va.x, 0.0, 1e-9);
+    assert_float_equal(a.z + b.z, 0.0, 0);
+    Xform xf;
+    xf_identity(&xf);
+    xf_scale(&xf, v3(2, 2, 2));
+    assert_true(rt_footprint_axes_uv(&c, &xf, &a, &b));
+    assert_float_equal(v3_len(a) + v3_len(b), (du + dv) / 2, 1e-6);
+    c.hit = NULL;
+    assert_false(rt_footprint_axes_uv(&c, NULL, &a, &b));
+}
+
 /* rt_texfilter_lookup flips v: v near 1 is the image's top row. */
 static void pov_coordinates(void **state)
 {
@@ -223,6 +266,7 @@ int main(void)
         cmocka_unit_test(wrap_modes),     cmocka_unit_test(threads),
         cmocka_unit_test(bad_input),      cmocka_unit_test(footprint_axes),
         cmocka_unit_test(uv_derivatives), cmocka_unit_test(pov_coordinates),
+        cmocka_unit_test(uv_footprint),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
