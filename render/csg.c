@@ -468,12 +468,13 @@ static bool flat_keep(const RtGeomCtx *g, const RgObject *o, int mode, bool if0,
             continue;
         const RgObject *kj = o->kids[j];
         bool jinv = j == 0 ? if0 : ir;
-        if (mode == M_ISECT) {
-            if (!rt_obj_inside(g, kj, jinv, p))
-                return false;
-        } else if (!(kj->flags & skip) && rt_obj_inside(g, kj, jinv, p)) {
+        if (mode != M_ISECT && (kj->flags & skip))
+            continue;
+        /* rt_obj_inside for a primitive without clipped_by */
+        V3 q = kj->xf ? xf_inv_point(kj->xf, p) : p;
+        bool in = shape_ops(kj->kind)->inside(kj, q) != (jinv != ((kj->flags & RG_INVERSE) != 0));
+        if (in != (mode == M_ISECT))
             return false;
-        }
     }
     return true;
 }
@@ -498,7 +499,18 @@ static bool flat_nearest(const RtGeomCtx *g, const RgObject *o, int mode, bool i
         const RtShapeOps *ops = shape_ops(k->kind);
         RtRoot r[RT_SH_MAX_ROOTS];
         (*tests)++;
-        int nr = ops->isect(k, klo, kld, d_max(tmin, ops->tol), tmax, r);
+        int nr;
+        if (k->kind == RG_SPHERE) {        /* sph_isect, inline */
+            double st[2];
+            nr = rt_sphere_roots(k->u.sphere.center, k->u.sphere.radius, klo, kld,
+                                 d_max(tmin, ops->tol), tmax, st);
+            for (int j = 0; j < nr; j++) {
+                r[j].t = st[j];
+                r[j].sub = 0;
+            }
+        } else {
+            nr = ops->isect(k, klo, kld, d_max(tmin, ops->tol), tmax, r);
+        }
         for (int j = 0; j < nr; j++) {
             ts[n] = r[j].t;
             kid[n] = i;

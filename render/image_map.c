@@ -291,7 +291,12 @@ static bool filtered_colour(const RtImageMap *m, V3 p, const RtPatCtx *ctx, RgCo
     /* The footprint must be measured in pattern space, through the pigment's transform, which
      * RtPatCtx carries once pattern.h defines RT_PATCTX_PAT_XF (asked of H20). Without it there
      * is no filtering (a world-space footprint would blur transformed maps wrongly). */
-#ifdef RT_PATCTX_PAT_XF
+#if defined RT_PATCTX_PAT_XF && defined RT_PATCTX_UV_MAPPED
+    /* under uv_mapping the point is <u, v, 0>: the footprint as uv steps (H19) */
+    if (ctx->uv_mapped ? !rt_footprint_axes_uv(ctx, ctx->pat_xf, &a, &b)
+                       : !rt_footprint_axes(ctx, ctx->pat_xf, &a, &b))
+        return false;
+#elif defined RT_PATCTX_PAT_XF
     if (!rt_footprint_axes(ctx, ctx->pat_xf, &a, &b))
         return false;
 #else

@@ -1,4 +1,4 @@
-/* pat_tiling.c — POV-Ray 3.7's `tiling N` pattern (tilings of the x-z plane 1..24, Penrose 26 and 27): value per tile type with a bevel towards the edges. */
+/* pat_tiling.c — POV-Ray 3.7's `tiling N` pattern (tilings of the x-z plane 1..24, Penrose 25..27): value per tile type with a bevel towards the edges. */
 #include "render/pattern.h"
 
 #include <math.h>
@@ -644,9 +644,161 @@ static double tl_penrose(TlP p, int rhombs, int sun)
     return pn_kite(x, z, depth, rhombs);
 }
 
+/* 25: Penrose P1 (pentagons, stars, boats and diamonds), the same way with its six prototiles
+ * (three kinds of pentagon). */
+#define PN_S18 0.30901699437494742410
+#define PN_C18 PN_S72
+#define PN_S162 PN_S18
+#define PN_C162 (-PN_C18)
+#define PN_TAN18 0.32491969623290632616
+#define PN_TAN36 0.72654252800536088590
+#define PN_TAN54 1.3763819204711735382
+#define PN_TAN126 (-PN_TAN54)
+#define PN_TAN162 (-PN_TAN18)
+
+/* five-fold symmetry of a pentagon centred at the origin, one vertex on -x */
+static void p1_sym(double *x, double *z)
+{
+    double r = sqrt(*x * *x + *z * *z);
+    *z = fabs(*z);
+    if (*x < r * PN_C36) {
+        double s = *x < r * PN_C108 ? PN_S144 : PN_S72;
+        double c = *x < r * PN_C108 ? PN_C144 : PN_C72;
+        double rx = *x * c + *z * s, rz = *z * c - *x * s;
+        *x = rx;
+        *z = fabs(rz);
+    }
+}
+
+static double p1_pdist(double x) { return fabs(x - 0.5 / PN_TAN36) * 5.55 * PN_INVPHI; }
+static double p1_band(double lo, double hi, double v)
+{
+    return tl_min(tl_max(v, lo + (lo > 0 ? PN_EPS : 0)), hi - PN_EPS);
+}
+
+static double p1_pent1(double x, double z, int d);
+static double p1_pent2(double x, double z, int d, int quad);
+static double p1_pent3(double x, double z, int d, int wedge);
+static double p1_star(double x, double z, int d);
+static double p1_boat(double x, double z, int d, int wedge);
+static double p1_diamond(double x, double z, int d, int side_a);
+
+static double p1_pent1(double x, double z, int d)
+{
+    z = fabs(z);
+    p1_sym(&x, &z);
+    if (d > 0) {
+        if (z < (x - 0.5 / PN_TAN36) * PN_TAN54 + 0.5)
+            return p1_pent2((x - 0.5 / PN_TAN36 - PN_INVPHI * 0.5 * PN_C72 / PN_S36) * PN_PHI,
+                            z * PN_PHI, d - 1, 0);
+        return p1_star((x * PN_C36 + z * PN_S36) * PN_PHI, (z * PN_C36 - x * PN_S36) * PN_PHI, d - 1);
+    }
+    return p1_band(0.0, 1.0 / 6, 1.0 / 6 - p1_pdist(x) / 6);
+}
+
+static double p1_pent2(double x, double z, int d, int quad)
+{
+    z = fabs(z);
+    if (d > 0) {
+        if (quad) {
+            double e = x - PN_INVSQRPHI * 0.5 / PN_S36;
+            if (z < e * PN_TAN54)
+                return p1_pent1((x - 0.5 / PN_S36) * PN_PHI, z * PN_PHI, d - 1);
+            if (z < e * PN_TAN162)
+                return p1_diamond(-x * PN_PHI, z * PN_PHI, d - 1, 1);
+            return p1_pent2((x * PN_C108 - z * PN_S108 + PN_INVPHI * 0.5 / PN_S36) * PN_PHI,
+                            (z * PN_C108 + x * PN_S108) * PN_PHI, d - 1, 1);
+        }
+        if (z < (x + 0.5 / PN_S36) * PN_TAN18)
+            return p1_diamond((x + 0.5 / PN_S36 - PN_INVSQRPHI * 0.5 / PN_S36) * PN_PHI, z * PN_PHI,
+                              d - 1, 0);
+        return p1_pent3((-(x * PN_C36 + z * PN_S36) - PN_C72 * 0.5 / PN_S36) * PN_PHI,
+                        ((z * PN_C36 - x * PN_S36) - PN_S72 * 0.5 / PN_S36) * PN_PHI, d - 1, 0);
+    }
+    p1_sym(&x, &z);
+    return p1_band(1.0 / 6, 2.0 / 6, 2.0 / 6 - p1_pdist(x) / 6);
+}
+
+static double p1_pent3(double x, double z, int d, int wedge)
+{
+    z = fabs(z);
+    if (d > 0) {
+        double k = PN_INVSQRPHI * 0.5 * PN_C72 / PN_S36;
+        if (wedge && x > k)
+            return p1_pent2(-(x - k - PN_INVPHI * 0.5 / PN_TAN36) * PN_PHI, z * PN_PHI, d - 1, 1);
+        if (!wedge && x < 0.5 * PN_C108 / PN_S36)
+            return p1_pent2((x * PN_C144 + z * PN_S144 - 0.5 / PN_S36) * PN_PHI,
+                            (z * PN_C144 - x * PN_S144) * PN_PHI, d - 1, 0);
+        if (!wedge && z > (x - PN_INVSQRPHI * 0.5 / PN_S36) * PN_TAN126)
+            return p1_pent3((-(x * PN_C36 - z * PN_S36) - PN_C72 * 0.5 / PN_S36) * PN_PHI,
+                            ((z * PN_C36 + x * PN_S36) - PN_S72 * 0.5 / PN_S36) * PN_PHI, d - 1, 0);
+        return p1_boat(x * PN_PHI, z * PN_PHI, d - 1, wedge);
+    }
+    p1_sym(&x, &z);
+    return p1_band(2.0 / 6, 3.0 / 6, 3.0 / 6 - p1_pdist(x) / 6);
+}
+
+static double p1_spoke(double x, double z)
+{
+    return fabs(PN_S162 * (x - PN_PHI * 0.5 / PN_S36) - PN_C162 * z) * 5.55 * PN_INVPHI;
+}
+
+static double p1_star(double x, double z, int d)
+{
+    z = fabs(z);
+    if (d > 0) {
+        if (x < PN_INVPHI * 0.5 / PN_TAN36)
+            return p1_pent1(x * PN_PHI, z * PN_PHI, d - 1);
+        return p1_pent3(-(x - PN_INVPHI / PN_TAN36) * PN_PHI, z * PN_PHI, d - 1, 1);
+    }
+    return p1_band(3.0 / 6, 4.0 / 6, 4.0 / 6 - p1_spoke(x, z) / 6);
+}
+
+static double p1_boat(double x, double z, int d, int wedge)
+{
+    z = fabs(z);
+    if (d > 0) {
+        if (wedge && x > PN_PHI * 0.5 * PN_C108 / PN_S36)
+            return p1_pent1(-x * PN_PHI, z * PN_PHI, d - 1);
+        double rx = x, rz = z;
+        if (!wedge) {
+            rx = x * PN_C72 - z * PN_S72;
+            rz = z * PN_C72 + x * PN_S72;
+        }
+        rx += 0.5 / PN_S36;
+        return p1_pent3(rx * PN_PHI, rz * PN_PHI, d - 1, 1);
+    }
+    double a = fabs(x - PN_INVPHI * 0.5 * PN_C72 / PN_S36) * 5.55 * PN_INVPHI;
+    x = -x;
+    p1_sym(&x, &z);
+    double b = p1_spoke(x, z);
+    return tl_min(tl_max3(5.0 / 6 - a / 6, 5.0 / 6 - b / 6, 4.0 / 6 + PN_EPS), 5.0 / 6 - PN_EPS);
+}
+
+static double p1_diamond(double x, double z, int d, int side_a)
+{
+    z = fabs(z);
+    if (d > 0)
+        return side_a ? p1_pent1(x * PN_PHI, z * PN_PHI, d - 1) : p1_pent3(x * PN_PHI, z * PN_PHI, d - 1, 1);
+    double dist = fabs(PN_S18 * (x + PN_INVPHI * 0.5 / PN_S36) - PN_C18 * z) * 5.55 * PN_INVPHI;
+    return p1_band(5.0 / 6, 1.0, 1.0 - dist / 6);
+}
+
+static double tl_penrose1(TlP p)
+{
+    double x = p.x, z = p.z;
+    if (sqrt(x * x + z * z) <= 1e-10)
+        return 1.0;
+    p1_sym(&x, &z);
+    double dist = x * 2.0 * PN_TAN36;
+    int depth = dist > 1.0 ? (int)ceil(log(dist) / log(PN_SQRPHI * PN_SQRPHI)) : 0;
+    double k = pow(PN_INVSQRPHI * PN_INVSQRPHI, depth);
+    return p1_pent1(x * k, z * k, depth * 4);
+}
+
 int rt_tiling_supported(int type)
 {
-    return type >= 1 && type <= 27 && type != 25;
+    return type >= 1 && type <= 27;
 }
 
 double rt_tiling_value(int type, V3 pt)
@@ -677,6 +829,7 @@ double rt_tiling_value(int type, V3 pt)
     case 22: return tl_dodeca_tri(p);
     case 23: return tl_dodeca_hex_n(p, 0);
     case 24: return tl_dodeca_hex_n(p, 1);
+    case 25: return tl_penrose1(p);
     case 26: return tl_penrose(p, 0, 0);
     case 27: return tl_penrose(p, 1, 0);
     default: return 0.0;

@@ -185,7 +185,7 @@ int rt_pattern_discrete_count(RtPatKind kind);
 int rt_warp_black_hole_fixup(RtWarp *w);
 
 /* tiling N (render/pat_tiling.c): the value of tiling pattern `type` at pattern-space point p
- * (the x-z plane); rt_tiling_supported says which types are implemented (1..24, 26, 27). */
+ * (the x-z plane); rt_tiling_supported says which types are implemented (all, 1..27). */
 double rt_tiling_value(int type, V3 p);
 int rt_tiling_supported(int type);
 

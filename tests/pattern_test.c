@@ -322,7 +322,6 @@ static void test_tiling(void **state)
     NEAR(rt_tiling_value(10, v3(0.5, 0, 1.5)), 1.0);    /* odd rows shifted by half */
     assert_true(rt_tiling_value(3, v3(0.5, 0, 0.2)) < 0.5);  /* upward triangle: first half */
     for (int t = 1; t <= 27; t++) {
-        if (t == 25) continue;
         assert_true(rt_tiling_supported(t));
         for (int i = 0; i < 400; i++) {
             V3 p = v3(-7.3 + i * 0.0731, 0.0, 5.1 - i * 0.0527);
@@ -330,7 +329,7 @@ static void test_tiling(void **state)
             assert_true(v >= 0.0 && v <= 1.0 + 1e-9);
         }
     }
-    assert_false(rt_tiling_supported(25));
+    assert_true(rt_tiling_supported(25));
     assert_false(rt_tiling_supported(0));
 }
 
