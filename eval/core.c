@@ -95,6 +95,7 @@ Ev *ev_new(SrcSet *src, Diag *diag, const EvOptions *opt)
 void ev_free(Ev *ev)
 {
     if (!ev) return;
+    ev_files_close(ev);
     evs_free(ev);
     ev_spill_free_all(ev);
     for (int i = 0; i < ev->core->nvcur; i++) free(ev->core->vcur[i]);

@@ -1,5 +1,6 @@
 /* directive.c — running directives met in item streams: #declare/#local, #undef, #if, #ifdef,
- * #while, #for, #switch, #break, #macro, #include, #version, #debug/#warning/#error, #default. */
+ * #while, #for, #switch, #break, #macro, #include, #version, #debug/#warning/#error, #default
+ * (#fopen/#read/#write/#fclose: fileio.c). */
 #include <string.h>
 #include <stdlib.h>
 #include <errno.h>
@@ -258,6 +259,10 @@ void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
     case A_MESSAGE: message(ev, n); return;
     case A_DEFAULT: bld_default(ev, n); return;
     case A_DIRECTIVE:
+        if (n->op == D_fopen || n->op == D_fclose || n->op == D_read || n->op == D_write) {
+            ev_fileio(ev, n);
+            return;
+        }
         ev_error(ev, n->span, "#%s is not supported yet", dir_name((DirId)n->op));
     default:
         ev_error(ev, n->span, "not a directive");

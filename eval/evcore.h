@@ -81,6 +81,7 @@ struct EvCore {
     int trail_base;             /* diag trail depth when the current ev_run_* started */
     Sym **graveyard;            /* #undef'd symbols (a reference may still point into one) */
     int ngrave, capgrave;
+    struct EvFile *files;       /* added (H23): user files opened by #fopen (fileio.c) */
 };
 
 /* core.c */
@@ -95,6 +96,13 @@ static inline void ev_check_cancel(Ev *ev, Span at)
 {
     if (ev->opt.cancel && *ev->opt.cancel) ev_error(ev, at, "interrupted");
 }
+
+/* fileio.c (added, H23): #fopen/#fclose/#read/#write; a file identifier is a V_BUILDER value
+ * with n = EV_FILE_TAG and u.p = its EvFile. ev_files_close closes them all (ev_free). */
+#define EV_FILE_TAG (-2)
+typedef struct EvFile EvFile;
+void ev_fileio(Ev *ev, const Ast *n);
+void ev_files_close(Ev *ev);
 
 /* symtab.c */
 void evs_init(Ev *ev);

@@ -38,7 +38,9 @@ const char *ev_value_desc(const Value *v)
     case V_LIGHT: return "a light";
     case V_FUNCTION: return "a function";
     case V_MACRO: return "a macro";
-    case V_BUILDER: return (v->n >= 0 && v->n < K__COUNT) ? kw_name((KwId)v->n) : "a block";
+    case V_BUILDER:
+        if (v->n == EV_FILE_TAG) return "a file identifier";
+        return (v->n >= 0 && v->n < K__COUNT) ? kw_name((KwId)v->n) : "a block";
     default: return "a value";
     }
 }
