@@ -165,7 +165,10 @@ static void message(Ev *ev, const Ast *n)
     if (v.kind != V_STRING)
         ev_error(ev, n->kids[0]->span, "#%s needs a string, not %s", dir_name((DirId)n->op),
                  ev_value_desc(&v));
-    if (n->op == D_debug) {
+    if (n->op == D_render || n->op == D_statistics)   /* as POV-Ray 3.7 */
+        ev_warning(ev, n->span, "#render and #statistics streams are no longer available; the "
+                   "text goes to the #debug stream");
+    if (n->op == D_debug || n->op == D_render || n->op == D_statistics) {
         if (!ev->opt.quiet && ev->opt.debug_out) {
             fwrite(v.u.s->s, 1, v.u.s->len, ev->opt.debug_out);
             fflush(ev->opt.debug_out);
@@ -263,6 +266,7 @@ void ev_directive(Ev *ev, EvCursor *c, const Ast *n)
             ev_fileio(ev, n);
             return;
         }
+        if (n->op == D_render || n->op == D_statistics) { message(ev, n); return; }
         ev_error(ev, n->span, "#%s is not supported yet", dir_name((DirId)n->op));
     default:
         ev_error(ev, n->span, "not a directive");

@@ -73,7 +73,12 @@ static void do_fopen(Ev *ev, const Ast *n)
     f->next = ev->core->files;
     ev->core->files = f;
     if (mode->op == K_read) {
-        FILE *in = fopen(name, "rb");
+        /* as POV-Ray, a file to read is also searched like an include file */
+        const SrcFile *from = n->span.file != SRC_NONE ? src_get(ev->src, n->span.file) : NULL;
+        FILE *in = fopen(name, "rb");   /* where #write puts it first */
+        char *path = in ? NULL : src_find(ev->src, name, from ? from->path : NULL);
+        if (path) in = fopen(path, "rb");
+        free(path);
         if (!in)
             ev_error(ev, n->kids[1]->span, "cannot open user file \"%s\" (read): %s", name,
                      strerror(errno));

@@ -224,7 +224,7 @@ static inline void found_direct(Query *q, const Entry *e, V3 o, V3 d, double t, 
 
 /* Tests one entry, lowering *tmax on a nearer hit; returns whether it hit. */
 static inline __attribute__((always_inline)) bool test_entry(Query *q, const Entry *e,
-                                                             double *tmax)
+                                                             double *tmax, const bool any)
 {
     if (e->flags & q->skip)
         return false;
@@ -254,7 +254,9 @@ static inline __attribute__((always_inline)) bool test_entry(Query *q, const Ent
         const RtShapeOps *ops = e->ops;
         RtRoot r[RT_SH_MAX_ROOTS];
         q->tests++;
-        int n = ops->isect(e->o, o, d, d_max(q->tmin, ops->tol), *tmax, r);
+        int n = (any && ops->isect_any ? ops->isect_any : ops->isect)(e->o, o, d,
+                                                                     d_max(q->tmin, ops->tol),
+                                                                     *tmax, r);
         if (n <= 0)
             return false;
         int k = 0;                  /* the first of the sorted roots: the smallest, the first
@@ -285,7 +287,7 @@ static inline __attribute__((always_inline)) bool leaf_nearest(void *ctx, const 
     Query *q = ctx;
     const Entry *b = q->a->bounded;
     for (uint32_t i = 0; i < count; i++)
-        test_entry(q, &b[prims[i]], tmax);
+        test_entry(q, &b[prims[i]], tmax, false);
     return false;
 }
 
@@ -295,7 +297,7 @@ static inline __attribute__((always_inline)) bool leaf_any(void *ctx, const uint
     Query *q = ctx;
     const Entry *b = q->a->bounded;
     for (uint32_t i = 0; i < count; i++)
-        if (test_entry(q, &b[prims[i]], tmax))
+        if (test_entry(q, &b[prims[i]], tmax, true))
             return true;            /* the first hit ends a first-hit query */
     return false;
 }
@@ -352,7 +354,7 @@ bool rt_occluded(const RtAccel *a, const RtRay *ray, double tmin, double tmax, u
         tmax = TOL_MAX_DIST;
     uint64_t visits = 0;
     for (int i = 0; i < a->nunbounded && !q.found; i++)
-        test_entry(&q, &a->unbounded[i], &tmax);
+        test_entry(&q, &a->unbounded[i], &tmax, true);
     if (!q.found) {
         RtBvhRay r;
         rt_bvh_ray_init(&r, ray->o, ray->d);
@@ -370,7 +372,7 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     if (tmax > TOL_MAX_DIST)
         tmax = TOL_MAX_DIST;       /* POV-Ray drops intersections beyond MAX_DISTANCE */
     for (int i = 0; i < a->nunbounded; i++)
-        test_entry(&q, &a->unbounded[i], &tmax);
+        test_entry(&q, &a->unbounded[i], &tmax, false);
     RtBvhRay r;
     rt_bvh_ray_init(&r, ray->o, ray->d);
     uint64_t visits = rt_bvh_walk(&a->bvh, &r, tmin, &tmax, leaf_nearest, &q);
@@ -381,7 +383,8 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     if (q.best_direct) {
         /* rt_obj_nearest's normal for a primitive: outward, flipped by inverse */
         const Entry *e = q.best_direct;
-        V3 nn = e->ops->normal(e->o, v3_madd(q.best_lo, q.best_ld, q.best.t), q.best_sub);
+        q.best.lp = v3_madd(q.best_lo, q.best_ld, q.best.t);
+        V3 nn = e->ops->normal(e->o, q.best.lp, q.best_sub);
         q.best.n = (e->o->flags & RG_INVERSE) ? v3_neg(nn) : nn;
     }
     V3 n = q.best.n;
@@ -392,6 +395,7 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     hit->n = v3_norm(n);
     hit->obj = q.best.obj;
     hit->sub = q.best_direct ? q.best_sub : q.best.sub;
+    hit->lp = q.best.lp;
     return true;
 }
 

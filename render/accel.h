@@ -21,6 +21,9 @@ typedef struct RtHit {
                              * with (the builder has pushed CSG textures down to the leaves) */
     int sub;                /* added 2026-12-14: the part of obj that was hit as its shape
                              * reports it (mesh: triangle index; box: face), -1 when unknown */
+    V3 lp;                  /* added 2026-12-14: the hit point in obj's own object space (before
+                             * obj->xf and the transforms of every CSG node / union above it):
+                             * what the shape's isect and normal saw */
 } RtHit;
 
 enum {

@@ -48,7 +48,7 @@ typedef struct IsList { RtIsect *v; int n, cap; RtIsect buf[24]; } IsList;
 
 static void il_init(IsList *l) { l->v = l->buf; l->n = 0; l->cap = (int)(sizeof l->buf / sizeof l->buf[0]); }
 static void il_free(IsList *l) { if (l->v != l->buf) free(l->v); }
-static void il_push(IsList *l, double t, V3 n, const RgObject *obj, int sub)
+static void il_push(IsList *l, double t, V3 n, const RgObject *obj, int sub, V3 lp)
 {
     if (l->n == l->cap) {
         int nc = l->cap * 2;
@@ -66,6 +66,7 @@ static void il_push(IsList *l, double t, V3 n, const RgObject *obj, int sub)
     h->n = n;
     h->obj = obj;
     h->sub = sub;
+    h->lp = lp;
 }
 
 /* ---- per-scene BVHs over the children of big CSG nodes ---------------------------------- */
@@ -389,7 +390,7 @@ static void csg_collect(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, 
                 }
             }
             if (keep)
-                il_push(out, tmp.v[h].t, tmp.v[h].n, tmp.v[h].obj, tmp.v[h].sub);
+                il_push(out, tmp.v[h].t, tmp.v[h].n, tmp.v[h].obj, tmp.v[h].sub, tmp.v[h].lp);
         }
     }
     il_free(&tmp);
@@ -420,8 +421,9 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
         for (int i = 0; i < n; i++) {
             if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, r[i].t)))
                 continue;
-            V3 nn = to_parent_normal(o, ops->normal(o, v3_madd(lo, ld, r[i].t), r[i].sub));
-            il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o, r[i].sub);
+            V3 lp = v3_madd(lo, ld, r[i].t);
+            V3 nn = to_parent_normal(o, ops->normal(o, lp, r[i].sub));
+            il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o, r[i].sub, lp);
         }
         return;
     }
@@ -431,7 +433,7 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
     for (int i = 0; i < loc.n; i++) {
         if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, loc.v[i].t)))
             continue;
-        il_push(out, loc.v[i].t, to_parent_normal(o, loc.v[i].n), loc.v[i].obj, loc.v[i].sub);
+        il_push(out, loc.v[i].t, to_parent_normal(o, loc.v[i].n), loc.v[i].obj, loc.v[i].sub, loc.v[i].lp);
     }
     il_free(&loc);
 }
@@ -538,11 +540,13 @@ static bool flat_nearest(const RtGeomCtx *g, const RgObject *o, int mode, bool i
             kld = xf_inv_dir(k->xf, ld);
         }
         bool kinv = (kid[m] == 0 ? if0 : ir) != ((k->flags & RG_INVERSE) != 0);
-        V3 nn = to_parent_normal(k, shape_ops(k->kind)->normal(k, v3_madd(klo, kld, ts[m]), sub[m]));
+        V3 lp = v3_madd(klo, kld, ts[m]);
+        V3 nn = to_parent_normal(k, shape_ops(k->kind)->normal(k, lp, sub[m]));
         best->t = ts[m];
         best->n = to_parent_normal(o, kinv ? v3_neg(nn) : nn);
         best->obj = k;
         best->sub = sub[m];
+        best->lp = lp;
         return true;
     }
 }
@@ -593,11 +597,13 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
         for (int i = 0; i < n; i++) {
             if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, r[i].t)))
                 continue;
-            V3 nn = to_parent_normal(o, ops->normal(o, v3_madd(lo, ld, r[i].t), r[i].sub));
+            V3 lp = v3_madd(lo, ld, r[i].t);
+            V3 nn = to_parent_normal(o, ops->normal(o, lp, r[i].sub));
             best->t = r[i].t;
             best->n = inv ? v3_neg(nn) : nn;
             best->obj = o;
             best->sub = r[i].sub;
+            best->lp = lp;
             return true;
         }
         return false;
@@ -647,6 +653,7 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
         best->n = to_parent_normal(o, loc.v[bi].n);
         best->obj = loc.v[bi].obj;
         best->sub = loc.v[bi].sub;
+        best->lp = loc.v[bi].lp;
     }
     il_free(&loc);
     return bi >= 0;

@@ -186,19 +186,19 @@ static void *worker_main(void *arg)
     return NULL;
 }
 
-int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *stats)
+/* Everything rt_render sets up before the tiles (declared in trace.h by its owner): the
+ * context's rules, what the scene needs, the light precomputations, the accel, the camera's
+ * interiors. st (may be NULL) gets left_out and build_seconds. Returns 0, or -1 (no size, no
+ * memory). */
+int rt_ctx_init(RtCtx *cp, const RgScene *scene, const RtOptions *opt, RtStats *st)
 {
-    RtStats st;
-    memset(&st, 0, sizeof st);
     RtCtx c;
     memset(&c, 0, sizeof c);
     c.scene = scene;
     c.opt = opt;
-    if (opt->width <= 0 || opt->height <= 0) {
-        if (stats)
-            *stats = st;
+    *cp = c;
+    if (opt->width <= 0 || opt->height <= 0)
         return -1;
-    }
     c.width = opt->width;
     c.height = opt->height;
     /* POV-Ray 3.7 treats a scene without #version as a pre-3.7 one (measured: 3.6 opacity and
@@ -228,15 +228,17 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     for (int i = 0; i < scene->nobjects && c.all_opaque; i++)
         c.all_opaque = object_all_opaque(scene->objects[i], 0);
     c.want_refraction = nd.transmit;
-    if (!c.want_shadows)
-        left_out_add(st.left_out, sizeof st.left_out,
-                     scene->nlights == 0 ? "shadow rays (no lights)" : "shadow rays (no light casts shadows)");
-    if (!c.want_reflection)
-        left_out_add(st.left_out, sizeof st.left_out, "reflection (no finish reflects)");
-    if (!c.want_refraction)
-        left_out_add(st.left_out, sizeof st.left_out, "refraction (no pigment filters or transmits)");
-    if (!opt->antialias)
-        left_out_add(st.left_out, sizeof st.left_out, "anti-aliasing (off)");
+    if (st) {
+        if (!c.want_shadows)
+            left_out_add(st->left_out, sizeof st->left_out,
+                         scene->nlights == 0 ? "shadow rays (no lights)" : "shadow rays (no light casts shadows)");
+        if (!c.want_reflection)
+            left_out_add(st->left_out, sizeof st->left_out, "reflection (no finish reflects)");
+        if (!c.want_refraction)
+            left_out_add(st->left_out, sizeof st->left_out, "refraction (no pigment filters or transmits)");
+        if (!opt->antialias)
+            left_out_add(st->left_out, sizeof st->left_out, "anti-aliasing (off)");
+    }
 
     RtLightPre *lpre = calloc((size_t)(scene->nlights > 0 ? scene->nlights : 1), sizeof *lpre);
     if (!lpre)
@@ -246,11 +248,34 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     c.lpre = lpre;
 
     double t0 = now_seconds();
-    RtAccel *accel = rt_accel_build(scene);
-    c.accel = accel;
+    c.accel = rt_accel_build(scene);
     rt_trace_init_interiors(&c);
+    if (st)
+        st->build_seconds = now_seconds() - t0;
+    *cp = c;
+    return 0;
+}
+
+/* Frees what rt_ctx_init allocated (the light precomputations and the accel). */
+void rt_ctx_release(RtCtx *c)
+{
+    rt_accel_free((RtAccel *)c->accel);
+    free((void *)c->lpre);
+    c->accel = NULL;
+    c->lpre = NULL;
+}
+
+int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *stats)
+{
+    RtStats st;
+    memset(&st, 0, sizeof st);
+    RtCtx c;
+    if (rt_ctx_init(&c, scene, opt, &st) != 0) {
+        if (stats)
+            *stats = st;
+        return -1;
+    }
     double t1 = now_seconds();
-    st.build_seconds = t1 - t0;
 
     Job j;
     memset(&j, 0, sizeof j);
@@ -286,8 +311,7 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     if (!wk) {
         free(j.srgb);
         pthread_mutex_destroy(&j.lock);
-        rt_accel_free(accel);
-        free(lpre);
+        rt_ctx_release(&c);
         return -1;
     }
     int aas = rt_aa_buffer_size(opt);
@@ -338,8 +362,7 @@ int rt_render(const RgScene *scene, const RtOptions *opt, float *out, RtStats *s
     free(wk);
     free(j.srgb);
     pthread_mutex_destroy(&j.lock);
-    rt_accel_free(accel);
-    free(lpre);
+    rt_ctx_release(&c);
     if (stats)
         *stats = st;
     return cancelled ? -1 : 0;

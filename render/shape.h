@@ -19,6 +19,9 @@ typedef struct RtShapeOps {
     bool (*inside)(const RgObject *o, V3 p);            /* without RG_INVERSE */
     bool (*bounds)(const RgObject *o, V3 *lo, V3 *hi);  /* false when unbounded */
     double tol;                                         /* POV's per-shape depth tolerance */
+    /* added 2026-12-14 (H18): optional (NULL: isect); any one root with tmin < t < tmax, 0 or 1
+     * of them, for first-hit (shadow) queries of top-level objects only, never CSG children */
+    int (*isect_any)(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out);
 } RtShapeOps;
 
 extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_cone,
@@ -29,8 +32,9 @@ const RtShapeOps *rt_shape_ops(RgKind k);
 
 /* One intersection as seen in some space: n is outward (after inverse flips), not unit.
  * sub (added 2026-12-14): the RtRoot.sub of the primitive obj that was hit (mesh triangle,
- * box face, ...). */
-typedef struct RtIsect { double t; V3 n; const RgObject *obj; int sub; } RtIsect;
+ * box face, ...); lp (added 2026-12-14): the hit point in obj's own space (what its isect and
+ * normal saw). */
+typedef struct RtIsect { double t; V3 n; const RgObject *obj; int sub; V3 lp; } RtIsect;
 
 /* Maps ray flags (RT_RAY_*) to the object flags (RG_NO_*) that make an object invisible. */
 unsigned rt_skip_mask(unsigned ray_flags);

@@ -85,4 +85,4 @@ static bool box_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_box = {box_isect, box_normal, box_inside, box_bounds, TOL_BOX};
+const RtShapeOps rt_shape_box = {box_isect, box_normal, box_inside, box_bounds, TOL_BOX, NULL};

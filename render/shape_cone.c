@@ -131,4 +131,4 @@ static bool cone_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_cone = {cone_isect, cone_normal, cone_inside, cone_bounds, TOL_CYLINDER};
+const RtShapeOps rt_shape_cone = {cone_isect, cone_normal, cone_inside, cone_bounds, TOL_CYLINDER, NULL};

@@ -47,4 +47,4 @@ static bool disc_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_disc = {disc_isect, disc_normal, disc_inside, disc_bounds, TOL_PLANE};
+const RtShapeOps rt_shape_disc = {disc_isect, disc_normal, disc_inside, disc_bounds, TOL_PLANE, NULL};

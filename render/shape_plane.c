@@ -30,4 +30,4 @@ static bool pl_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return false;
 }
 
-const RtShapeOps rt_shape_plane = {pl_isect, pl_normal, pl_inside, pl_bounds, TOL_PLANE};
+const RtShapeOps rt_shape_plane = {pl_isect, pl_normal, pl_inside, pl_bounds, TOL_PLANE, NULL};

@@ -66,4 +66,4 @@ static bool q_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return false;
 }
 
-const RtShapeOps rt_shape_quadric = {q_isect, q_normal, q_inside, q_bounds, TOL_QUADRIC};
+const RtShapeOps rt_shape_quadric = {q_isect, q_normal, q_inside, q_bounds, TOL_QUADRIC, NULL};

@@ -36,4 +36,4 @@ static bool sph_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_sphere = {sph_isect, sph_normal, sph_inside, sph_bounds, TOL_SPHERE};
+const RtShapeOps rt_shape_sphere = {sph_isect, sph_normal, sph_inside, sph_bounds, TOL_SPHERE, NULL};

@@ -74,4 +74,4 @@ static bool torus_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_torus = {torus_isect, torus_normal, torus_inside, torus_bounds, TOL_TORUS};
+const RtShapeOps rt_shape_torus = {torus_isect, torus_normal, torus_inside, torus_bounds, TOL_TORUS, NULL};

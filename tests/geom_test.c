@@ -1105,11 +1105,20 @@ static void test_hit_sub(void **st)
     RgObject *mg = new_obj(RG_MERGE);
     mg->kids = merged;
     mg->nkids = KID_N;
-    RgObject *list[4] = {direct, moved, diff, mg};
+    /* a box moved by its own transform inside a moved difference: lp undoes both */
+    RgObject *deep = mk_box(v3(-1, -1, -1), v3(1, 1, 1));
+    Xform *xd = new_xf();
+    xf_translate(xd, v3(0, 0, 50));
+    deep->xf = xd;
+    RgObject *dd = mk_csg(RG_DIFFERENCE, 2, deep, mk_sphere(v3(0, 0, 80), 0.5));
+    Xform *xdd = new_xf();
+    xf_translate(xdd, v3(40, 0, 0));
+    dd->xf = xdd;
+    RgObject *list[5] = {direct, moved, diff, mg, dd};
     RgScene sc;
     memset(&sc, 0, sizeof sc);
     sc.objects = list;
-    sc.nobjects = 4;
+    sc.nobjects = 5;
     RtAccel *a = rt_accel_build(&sc);
     assert_non_null(a);
     static const struct { double x; V3 o, d; int sub; bool sphere; } c[] = {
@@ -1128,6 +1137,19 @@ static void test_hit_sub(void **st)
         else
             assert_int_equal(h.sub, c[i].sub);
     }
+    /* lp: the point in the hit primitive's own space */
+    RtRay r1 = {v3(10, -5, 0.1), v3(0, 1, 0)};
+    RtHit h;
+    assert_true(rt_intersect(a, &r1, 1e-4, HUGE_VAL, 0, &h) && h.obj == moved);
+    assert_v3_near(h.lp, v3(0, -1, 0.1), 1e-12);
+    RtRay r2 = {v3(40, 0.5, 40), v3(0, 0, 1)};
+    assert_true(rt_intersect(a, &r2, 1e-4, HUGE_VAL, 0, &h) && h.obj == deep);
+    assert_int_equal(h.sub, 4);
+    assert_v3_near(h.lp, v3(0, 0.5, -1), 1e-12);
+    assert_v3_near(h.p, v3(40, 0.5, 49), 1e-12);
+    RtRay r3 = {v3(0, 0.5, -5), v3(0, 0, 1)};
+    assert_true(rt_intersect(a, &r3, 1e-4, HUGE_VAL, 0, &h) && h.obj == direct);
+    assert_v3_near(h.lp, v3(0, 0.5, -1), 1e-12);
     rt_accel_free(a);
 }
 
