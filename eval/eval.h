@@ -16,6 +16,12 @@ typedef struct EvOptions {
     FILE *debug_out;            /* #debug / #warning text (stderr) */
     volatile int *cancel;       /* REPL Ctrl-C: when set non-zero the evaluator should stop
                                  * with an error at the next loop step (may be NULL) */
+    /* added (H23): the animation words. POV-Ray's values without an animation are all 0 (a +K
+     * clock sets clock_on 1); with Initial_Frame=1 Final_Frame=3 (clock 0..1) frame 2 has
+     * frame_number 2, initial_frame 1, final_frame 3, initial_clock 0, final_clock 1,
+     * clock_delta 0.5, clock_on 1 and clock 0.5. */
+    int frame_number, initial_frame, final_frame, clock_on;
+    double initial_clock, final_clock, clock_delta;
 } EvOptions;
 
 typedef struct Ev Ev;

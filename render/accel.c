@@ -20,7 +20,7 @@ typedef struct Entry {
     const Xform *pxf;
     unsigned flags;
     int fast;               /* a direct sphere or plane: its roots computed inline from c, r */
-    const RtShapeOps *ops;  /* a plain quadric-family primitive (no xf, clip, bound): tested here
+    const RtShapeOps *ops;  /* a plain primitive (no xf, clip, bound): tested here
                              * directly, as rt_obj_nearest would; NULL: through rt_obj_nearest */
     V3 c;                   /* FAST_SPHERE: centre, radius; FAST_PLANE: normal, distance */
     double r;
@@ -33,7 +33,8 @@ static const RtShapeOps *direct_ops(const RgObject *o)
         return NULL;
     switch (o->kind) {
     case RG_SPHERE: case RG_BOX: case RG_PLANE: case RG_CYLINDER: case RG_CONE: case RG_DISC:
-    case RG_QUADRIC: case RG_TORUS:
+    case RG_QUADRIC: case RG_TORUS: case RG_MESH: case RG_TRIANGLE: case RG_SMOOTH_TRIANGLE:
+    case RG_POLYGON:
         return rt_shape_ops(o->kind);
     default:
         return NULL;
