@@ -19,12 +19,10 @@ typedef struct Entry {
     const RgObject *o;
     const Xform *pxf;
     unsigned flags;
-    int fast;               /* a direct sphere or plane: its roots computed inline from c, r */
+    int fast;               /* a direct sphere or plane: its roots computed inline */
     const RtShapeOps *ops;  /* a plain primitive (no xf, clip, bound): tested here
                              * directly, as rt_obj_nearest would; NULL: through rt_obj_nearest */
-    V3 c;                   /* FAST_SPHERE: centre, radius; FAST_PLANE: normal, distance */
-    double r;
-} Entry;
+} Entry;                    /* 32 bytes: two per cache line */
 
 /* What rt_obj_nearest does for a primitive without transform, clip or bound, inlined. */
 static const RtShapeOps *direct_ops(const RgObject *o)
@@ -86,16 +84,11 @@ static bool entry_bounds(const Entry *e, V3 *lo, V3 *hi)
 
 static void add_entry(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flags)
 {
-    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK), FAST_NONE, direct_ops(o), {0, 0, 0}, 0};
-    if (e.ops && o->kind == RG_SPHERE) {
+    Entry e = {o, pxf, flags | (o->flags & RAY_FLAG_MASK), FAST_NONE, direct_ops(o)};
+    if (e.ops && o->kind == RG_SPHERE)
         e.fast = FAST_SPHERE;
-        e.c = o->u.sphere.center;
-        e.r = o->u.sphere.radius;
-    } else if (e.ops && o->kind == RG_PLANE) {
+    else if (e.ops && o->kind == RG_PLANE)
         e.fast = FAST_PLANE;
-        e.c = o->u.plane.normal;
-        e.r = o->u.plane.dist;
-    }
     V3 lo, hi;
     if (entry_bounds(&e, &lo, &hi)) {
         Entry *nb = grow(a->bounded, &a->capb, a->nbounded + 1, sizeof *nb);
@@ -243,9 +236,12 @@ static inline __attribute__((always_inline)) bool test_entry(Query *q, const Ent
         /* what ops->isect computes, inline: the nearer root is the first one */
         double t[2];
         q->tests++;
+        const RgObject *ob = e->o;
         int n = e->fast == FAST_SPHERE
-                    ? rt_sphere_roots(e->c, e->r, o, d, d_max(q->tmin, e->ops->tol), *tmax, t)
-                    : rt_plane_root(e->c, e->r, o, d, d_max(q->tmin, e->ops->tol), *tmax, t);
+                    ? rt_sphere_roots(ob->u.sphere.center, ob->u.sphere.radius, o, d,
+                                      d_max(q->tmin, TOL_SPHERE), *tmax, t)
+                    : rt_plane_root(ob->u.plane.normal, ob->u.plane.dist, o, d,
+                                    d_max(q->tmin, TOL_PLANE), *tmax, t);
         if (n <= 0)
             return false;
         found_direct(q, e, o, d, t[0], 0, tmax);

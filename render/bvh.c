@@ -22,7 +22,7 @@ static void box_empty(Box *b)
     for (int i = 0; i < 3; i++) { b->lo[i] = HUGE_VAL; b->hi[i] = -HUGE_VAL; }
 }
 
-static inline void box_grow_prim(Box *b, const Builder *B, uint32_t p)
+static void box_grow_prim(Box *b, const Builder *B, uint32_t p)
 {
     double l[3] = {B->plo[p].x, B->plo[p].y, B->plo[p].z};
     double h[3] = {B->phi[p].x, B->phi[p].y, B->phi[p].z};
@@ -96,59 +96,41 @@ static void build(Builder *B, int ni, int first, int count, int depth)
         node->count = (uint32_t)count;
         return;
     }
-    /* binned SAH over the centroid bounds: the three axes binned in one pass over the
-     * primitives (each axis' bins are what a pass of its own would give) */
+    /* binned SAH over the centroid bounds */
     int best_axis = -1, best_split = 0;
     double best_cost = HUGE_VAL;
-    Box bins[3][NBINS];
-    int cnt[3][NBINS];
-    double kx[3];
-    int live[3], nlive = 0;
     for (int ax = 0; ax < 3; ax++) {
         double ext = cb.hi[ax] - cb.lo[ax];
-        live[ax] = ext > 0;
-        if (!live[ax])
+        if (!(ext > 0))
             continue;
-        nlive++;
-        kx[ax] = NBINS / ext;
-        for (int i = 0; i < NBINS; i++) {
-            box_empty(&bins[ax][i]);
-            cnt[ax][i] = 0;
-        }
-    }
-    if (nlive) {
+        Box bins[NBINS];
+        int cnt[NBINS] = {0};
+        for (int i = 0; i < NBINS; i++)
+            box_empty(&bins[i]);
+        double k = NBINS / ext;
         for (int i = first; i < first + count; i++) {
             uint32_t p = B->idx[i];
-            const double *c = B->cen[p];
-            for (int ax = 0; ax < 3; ax++) {
-                if (!live[ax])
-                    continue;
-                int b = (int)((c[ax] - cb.lo[ax]) * kx[ax]);
-                b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
-                cnt[ax][b]++;
-                box_grow_prim(&bins[ax][b], B, p);
-            }
+            int b = (int)((B->cen[p][ax] - cb.lo[ax]) * k);
+            b = b < 0 ? 0 : b >= NBINS ? NBINS - 1 : b;
+            cnt[b]++;
+            box_grow_prim(&bins[b], B, p);
         }
-    }
-    for (int ax = 0; ax < 3; ax++) {
-        if (!live[ax])
-            continue;
         double right_area[NBINS];
         int right_cnt[NBINS];
         Box acc;
         box_empty(&acc);
         int c = 0;
         for (int i = NBINS - 1; i > 0; i--) {
-            box_grow(&acc, &bins[ax][i]);
-            c += cnt[ax][i];
+            box_grow(&acc, &bins[i]);
+            c += cnt[i];
             right_area[i] = box_area(&acc);
             right_cnt[i] = c;
         }
         box_empty(&acc);
         c = 0;
         for (int i = 0; i < NBINS - 1; i++) {
-            box_grow(&acc, &bins[ax][i]);
-            c += cnt[ax][i];
+            box_grow(&acc, &bins[i]);
+            c += cnt[i];
             if (c == 0 || right_cnt[i + 1] == 0)
                 continue;
             double cost = box_area(&acc) * c + right_area[i + 1] * right_cnt[i + 1];
@@ -272,8 +254,8 @@ int rt_bvh_build(RtBvh *b, const V3 *lo, const V3 *hi, int n)
         for (int c = 0; c < 2; c++) {
             const RtBvhNode *n = &B.nodes[2 * k + c];
             for (int ax = 0; ax < 3; ax++) {
-                p->b[0][ax][c] = (double)n->bb[ax];
-                p->b[1][ax][c] = (double)n->bb[3 + ax];
+                p->b[0][ax][c] = n->bb[ax];
+                p->b[1][ax][c] = n->bb[3 + ax];
             }
             p->idx[c] = n->idx;
             p->count[c] = n->count;

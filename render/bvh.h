@@ -15,12 +15,11 @@ typedef struct RtBvhNode {
     uint32_t count;         /* leaf: number of primitives; inner: 0 */
 } RtBvhNode;
 
-/* added 2026-12-14: the two children of an inner node (nodes 2k and 2k + 1) side by side, their
- * float bounds widened to double (exactly), for the two-at-once slab test of rt_bvh_walk. */
+/* added 2026-12-14: the two children of an inner node (nodes 2k and 2k + 1) side by side (their
+ * float bounds), for the two-at-once slab test of rt_bvh_walk: 64 bytes, one cache line. */
 typedef struct RtBvhPair {
-    double b[2][3][2];      /* [lo, hi][axis][child] */
+    float b[2][3][2];       /* [lo, hi][axis][child] */
     uint32_t idx[2], count[2];
-    uint32_t pad[4];
 } RtBvhPair;
 
 typedef struct RtBvh {
@@ -90,7 +89,7 @@ static inline double rt_bvh_slab1(const RtBvhNode *n, const RtBvhRay *r, double 
     return t0 <= t1 ? t0 : HUGE_VAL;
 }
 
-/* The pair test's per-ray constants: for each axis the offsets (in doubles, within
+/* The pair test's per-ray constants: for each axis the offsets (in floats, within
  * RtBvhPair.b) of the near and the far bound pair, and the origin and 1/d broadcast. */
 typedef struct RtBvhPairRay {
     int nof[3], fof[3];
@@ -121,16 +120,22 @@ static inline void rt_bvh_pair_ray(RtBvhPairRay *pr, const RtBvhRay *r)
 #ifdef __SSE2__
 /* _mm_max_pd(x, y) is x > y ? x : y and _mm_min_pd(x, y) is x < y ? x : y, lane by lane: each
  * lane computes rt_bvh_slab1 exactly, NaNs included. */
+/* two floats widened (exactly) to two doubles */
+static inline __m128d rt_bvh_ld2(const float *f)
+{
+    return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)f)));
+}
+
 static inline __attribute__((always_inline)) int
 rt_bvh_slab2(const RtBvhPair *p, const RtBvhPairRay *r, __m128d tmin, double tmax, double t[2])
 {
-    const double *b = &p->b[0][0][0];
-    __m128d tnx = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->nof[0]), r->o[0]), r->inv[0]);
-    __m128d tny = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->nof[1]), r->o[1]), r->inv[1]);
-    __m128d tnz = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->nof[2]), r->o[2]), r->inv[2]);
-    __m128d tfx = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->fof[0]), r->o[0]), r->inv[0]);
-    __m128d tfy = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->fof[1]), r->o[1]), r->inv[1]);
-    __m128d tfz = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(b + r->fof[2]), r->o[2]), r->inv[2]);
+    const float *b = &p->b[0][0][0];
+    __m128d tnx = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->nof[0]), r->o[0]), r->inv[0]);
+    __m128d tny = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->nof[1]), r->o[1]), r->inv[1]);
+    __m128d tnz = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->nof[2]), r->o[2]), r->inv[2]);
+    __m128d tfx = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->fof[0]), r->o[0]), r->inv[0]);
+    __m128d tfy = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->fof[1]), r->o[1]), r->inv[1]);
+    __m128d tfz = _mm_mul_pd(_mm_sub_pd(rt_bvh_ld2(b + r->fof[2]), r->o[2]), r->inv[2]);
     __m128d a = _mm_max_pd(tnx, tny), bb = _mm_max_pd(tnz, tmin);
     __m128d c = _mm_min_pd(tfx, tfy), d = _mm_min_pd(tfz, _mm_set1_pd(tmax));
     __m128d t0 = _mm_max_pd(a, bb), t1 = _mm_min_pd(c, d);
@@ -142,7 +147,7 @@ rt_bvh_slab2(const RtBvhPair *p, const RtBvhPairRay *r, __m128d tmin, double tma
 static inline int rt_bvh_slab2(const RtBvhPair *p, const RtBvhPairRay *r, double tmin,
                                double tmax, double t[2])
 {
-    const double *b = &p->b[0][0][0];
+    const float *b = &p->b[0][0][0];
     int mask = 0;
     for (int k = 0; k < 2; k++) {
         double tnx = (b[r->nof[0] + k] - r->o[0]) * r->inv[0];
