@@ -254,109 +254,16 @@ void rt_rec_shadow_end(RtRecorder *r, RtRecEnd why, const RgObject *blocker, dou
 
 /* ---- one pixel, as rt_render traces it ------------------------------------------------------ */
 
-/* The context rt_render (render/render.c) sets up before its tiles, repeated here for one pixel:
- * the same rules, kept in step with it (a request to share one function is with its owner). */
-typedef struct Needs { int reflect, transmit; } Needs;
-
-static void needs_texture(const RgTexture *tx, Needs *n)
-{
-    for (; tx; tx = tx->next_layer) {
-        if (tx->tmap) {
-            n->reflect = n->transmit = 1;
-            continue;
-        }
-        const RgFinish *f = tx->finish;
-        if (f) {
-            RgColor a = f->reflection_max, b = f->reflection_min;
-            if (a.r != 0 || a.g != 0 || a.b != 0 || b.r != 0 || b.g != 0 || b.b != 0)
-                n->reflect = 1;
-        }
-        if (rt_pigment_may_transmit(tx->pigment))
-            n->transmit = 1;
-    }
-}
-
-static void needs_object(const RgObject *o, Needs *n, int depth)
-{
-    if (!o || depth > 200)
-        return;
-    needs_texture(o->tex, n);
-    needs_texture(o->interior_tex, n);
-    for (int i = 0; i < o->nkids; i++)
-        needs_object(o->kids[i], n, depth + 1);
-}
-
-static int object_all_opaque(const RgObject *o, int depth)
-{
-    if (!o)
-        return 1;
-    if (depth > 200 || !rt_object_opaque(o))
-        return 0;
-    for (int i = 0; i < o->nkids; i++)
-        if (!object_all_opaque(o->kids[i], depth + 1))
-            return 0;
-    for (int i = 0; i < o->nclip; i++)
-        if (!object_all_opaque(o->clip[i], depth + 1))
-            return 0;
-    for (int i = 0; i < o->nbound; i++)
-        if (!object_all_opaque(o->bound[i], depth + 1))
-            return 0;
-    return 1;
-}
-
-static int ctx_setup(RtCtx *c, const RgScene *scene, const RtOptions *opt)
-{
-    memset(c, 0, sizeof *c);
-    c->scene = scene;
-    c->opt = opt;
-    c->width = opt->width;
-    c->height = opt->height;
-    c->legacy = scene->globals.version < 3.7 - 1e-9 || scene->globals.version_missing;
-    c->max_level = scene->globals.max_trace_level > 0 ? scene->globals.max_trace_level : 5;
-    c->adc_bailout = scene->globals.adc_bailout;
-    c->ambient_light = rgb_of(scene->globals.ambient_light);
-    double work_gamma = (scene->globals.assumed_gamma_set && scene->globals.assumed_gamma > 0)
-                      ? scene->globals.assumed_gamma : 1.0;
-    c->aa_gamma = work_gamma / 2.5;
-    RgColor wl = scene->globals.irid_wavelength;
-    c->irid_wl = (wl.r > 0 || wl.g > 0 || wl.b > 0) ? rgb_of(wl) : rgb(0.70, 0.52, 0.48);
-    c->noise_generator = scene->globals.noise_generator ? scene->globals.noise_generator : 2;
-    Needs nd = {0, 0};
-    for (int i = 0; i < scene->nobjects; i++)
-        needs_object(scene->objects[i], &nd, 0);
-    int casting = 0;
-    for (int i = 0; i < scene->nlights; i++)
-        if (!scene->lights[i].shadowless)
-            casting = 1;
-    c->want_shadows = casting && scene->nobjects > 0;
-    c->want_reflection = nd.reflect;
-    c->all_opaque = 1;
-    for (int i = 0; i < scene->nobjects && c->all_opaque; i++)
-        c->all_opaque = object_all_opaque(scene->objects[i], 0);
-    c->want_refraction = nd.transmit;
-    RtLightPre *lpre = calloc((size_t)(scene->nlights > 0 ? scene->nlights : 1), sizeof *lpre);
-    if (!lpre)
-        return -1;
-    for (int i = 0; i < scene->nlights; i++)
-        rt_light_pre(&scene->lights[i], &lpre[i]);
-    c->lpre = lpre;
-    RtAccel *accel = rt_accel_build(scene);
-    if (!accel) {
-        free(lpre);
-        return -1;
-    }
-    c->accel = accel;
-    rt_trace_init_interiors(c);
-    return 0;
-}
-
+/* The same context rt_render sets up (rt_ctx_init), then the pixel's centre sample. */
 int rt_trace_pixel(const RgScene *scene, const RtOptions *opt, int px, int py, RtRecorder *rec)
 {
     if (px < 0 || py < 0 || px >= opt->width || py >= opt->height)
         return -1;
     RtCtx c;
-    if (ctx_setup(&c, scene, opt) != 0)
+    if (rt_ctx_init(&c, scene, opt, NULL) != 0 || !c.accel) {
+        rt_ctx_release(&c);
         return -1;
+    }
     RtThread th;
     memset(&th, 0, sizeof th);
     th.c = &c;
@@ -392,8 +299,7 @@ int rt_trace_pixel(const RgScene *scene, const RtOptions *opt, int px, int py, R
             rec->rgba[k] = (float)rt_encode(&enc, v[k]);
         rec->rgba[3] = (float)a;
     }
-    rt_accel_free((RtAccel *)c.accel);
-    free((void *)c.lpre);
+    rt_ctx_release(&c);
     return 0;
 }
 

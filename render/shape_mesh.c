@@ -604,7 +604,8 @@ static bool mesh_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return m->nnodes > 0;
 }
 
-const RtShapeOps rt_shape_mesh = {mesh_isect, mesh_normal, mesh_inside, mesh_bounds, MESH_TOL};
+const RtShapeOps rt_shape_mesh = {mesh_isect, mesh_normal, mesh_inside, mesh_bounds, MESH_TOL,
+                                  rt_mesh_isect_any};
 
 /* ---- point location (per-vertex texture weights) --------------------------------------------- */
 

@@ -53,4 +53,4 @@ static bool poly_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_polygon = {poly_isect, poly_normal, poly_inside, poly_bounds, POLY_TOL};
+const RtShapeOps rt_shape_polygon = {poly_isect, poly_normal, poly_inside, poly_bounds, POLY_TOL, NULL};

@@ -70,4 +70,4 @@ static bool tri_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_triangle = {tri_isect, tri_normal, tri_inside, tri_bounds, TRI_TOL};
+const RtShapeOps rt_shape_triangle = {tri_isect, tri_normal, tri_inside, tri_bounds, TRI_TOL, NULL};

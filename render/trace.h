@@ -122,6 +122,11 @@ void rt_camera_ray(const RgCamera *cam, int width, int height, double px, double
 
 /* trace.c */
 void rt_trace_init_interiors(RtCtx *c);
+/* render.c: everything a render sets up before tracing (the context's rules, what the scene
+ * needs, light precomputations, the accel, the camera's interiors), shared by rt_render and the
+ * ray tree (raytree.c); st (may be NULL) gets left_out and build_seconds. 0, or -1. */
+int rt_ctx_init(RtCtx *c, const RgScene *scene, const RtOptions *opt, RtStats *st);
+void rt_ctx_release(RtCtx *c);
 /* POV's TraceRay: returns the depth of the hit or HUGE_VAL. continued: a straight-through
  * transmission that does not count as a new level. */
 double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtSample *out);

@@ -89,9 +89,9 @@ bool rt_hit_uv(const void *hitp, double *u, double *v)
     *u = *v = 0.0;
     if (!hit || !hit->obj)
         return false;
-    /* The hit point in the primitive's own space. A leaf inside a transformed CSG only knows
-     * its transform to the parent (requested: RtHit.lp from the geometry; see the report). */
-    V3 lp = hit->obj->xf ? xf_inv_point(hit->obj->xf, hit->p) : hit->p;
+    /* the hit point in the primitive's own space, as the geometry found it (also for a leaf
+     * inside a transformed CSG) */
+    V3 lp = hit->lp;
     if (rt_object_uv(hit->obj, hit->sub, lp, u, v))
         return true;
     /* Shapes without a uv mapping (plane, cylinder, cone, disc, quadric, triangles, polygon):
