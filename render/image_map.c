@@ -386,41 +386,6 @@ double rt_image_map_value(const RtImageMap *m, V3 p, const RtPatCtx *ctx)
     return v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
 }
 
-/* M^T n: a world normal into the space before transform t (POV's MInvTransNormal). */
-static V3 xf_tmul(const Xform *t, V3 n)
-{
-    return v3(t->m[0][0] * n.x + t->m[1][0] * n.y + t->m[2][0] * n.z,
-              t->m[0][1] * n.x + t->m[1][1] * n.y + t->m[2][1] * n.z,
-              t->m[0][2] * n.x + t->m[1][2] * n.y + t->m[2][2] * n.z);
-}
-
-/* POV's Warp_Normal / UnWarp_Normal around the bump map: the normal into pattern space and
- * back through the normal's transform and its transform warps (normalised unless
- * no_bump_scale). */
-static V3 normal_in(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
-{
-    if (!np->dont_scale_bumps)
-        n = v3_norm(n);
-    if (nrm->xf)
-        n = xf_tmul(nrm->xf, n);
-    for (int i = 0; i < np->pat.nwarps; i++)
-        if (np->pat.warps[i].kind == RT_WARP_TRANSFORM)
-            n = xf_tmul(&np->pat.warps[i].xf, n);
-    return np->dont_scale_bumps ? n : v3_norm(n);
-}
-
-static V3 normal_out(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
-{
-    if (!np->dont_scale_bumps)
-        n = v3_norm(n);
-    for (int i = np->pat.nwarps - 1; i >= 0; i--)
-        if (np->pat.warps[i].kind == RT_WARP_TRANSFORM)
-            n = xf_normal(&np->pat.warps[i].xf, n);
-    if (nrm->xf)
-        n = xf_normal(nrm->xf, n);
-    return np->dont_scale_bumps ? n : v3_norm(n);
-}
-
 /* POV-Ray's bump_map(): the heights at the pixel and at (-1, +1) and (+1, +1) pixels from it
  * make a triangle whose normal tilts the surface normal in the frame built from it. */
 static V3 bump(const RtImageMap *m, double amount, V3 p, V3 n)
@@ -474,6 +439,6 @@ V3 rt_bump_map_perturb(const RgNormal *nrm, V3 world_point, V3 n, const RtPatCtx
     V3 p = nrm->xf ? xf_inv_point(nrm->xf, world_point) : world_point;
     p = rt_pattern_warp(&np->pat, p);
     double amount = (float)nrm->amount;     /* POV keeps the amount in single precision */
-    V3 r = normal_out(nrm, np, bump(m, amount, p, normal_in(nrm, np, n)));
+    V3 r = rt_normal_from_pattern(nrm, np, bump(m, amount, p, rt_normal_to_pattern(nrm, np, n)));
     return v3_norm(r);
 }

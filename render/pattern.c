@@ -1078,7 +1078,7 @@ static V3 pt_xf_tmul(const Xform *t, V3 n)
               t->m[0][2] * n.x + t->m[1][2] * n.y + t->m[2][2] * n.z);
 }
 
-static V3 pt_normal_in(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
+V3 rt_normal_to_pattern(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
 {
     if (!np->dont_scale_bumps)
         n = v3_norm(n);
@@ -1092,7 +1092,7 @@ static V3 pt_normal_in(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
     return n;
 }
 
-static V3 pt_normal_out(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
+V3 rt_normal_from_pattern(const RgNormal *nrm, const RtNormalPattern *np, V3 n)
 {
     if (!np->dont_scale_bumps)
         n = v3_norm(n);
@@ -1262,9 +1262,9 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
         }
         if (!np->uv_texture)
             return v3_norm(pt_perturb(np->sub[0], uv, n, ctx, depth + 1));
-        n = pt_normal_in(nrm, np, n);
+        n = rt_normal_to_pattern(nrm, np, n);
         n = pt_perturb(np->sub[0], uv, n, ctx, depth + 1);
-        return v3_norm(pt_normal_out(nrm, np, n));
+        return v3_norm(rt_normal_from_pattern(nrm, np, n));
     }
     if (p->kind == RT_PAT_IMAGE && np->bump_map)  /* bump_map (render/image_map.c) */
         return rt_bump_map_perturb(nrm, ep, n, ctx);
@@ -1274,7 +1274,7 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
         int ip, in;
         double wp, wn;
         rt_blend_search(np->sub_value, np->nsub, sizeof(double), v, &ip, &in, &wp, &wn);
-        n = pt_normal_in(nrm, np, n);
+        n = rt_normal_to_pattern(nrm, np, n);
         V3 p1 = n;
         n = pt_perturb(np->sub[in], tp, n, ctx, depth + 1);
         if (ip != in) {
@@ -1282,9 +1282,9 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
             double w2 = (v - np->sub_value[ip]) / (np->sub_value[in] - np->sub_value[ip]);
             n = v3_add(v3_scale(p1, 1.0 - w2), v3_scale(n, w2));
         }
-        return v3_norm(pt_normal_out(nrm, np, n));
+        return v3_norm(rt_normal_from_pattern(nrm, np, n));
     }
-    n = pt_normal_in(nrm, np, n);
+    n = rt_normal_to_pattern(nrm, np, n);
     V3 tp = pt_normal_point(nrm, np, ep);
     if (pt_normal_is_special(p->kind)) {
         n = pt_special_normal(nrm, np, tp, n, ctx, depth);
@@ -1301,7 +1301,7 @@ static V3 pt_perturb(const RgNormal *nrm, V3 ep, V3 n, const RtPatCtx *ctx, int 
             n = v3_madd(n, pyramid[i], pt_slope_map(np, v) * amount);
         }
     }
-    return pt_normal_out(nrm, np, n);
+    return rt_normal_from_pattern(nrm, np, n);
 }
 
 V3 rt_normal_perturb(const RgNormal *nrm, V3 world_point, V3 n, const RtPatCtx *ctx)

@@ -279,6 +279,11 @@ void rt_normal_pattern_init(RtNormalPattern *np, RtPatKind kind);
  * normal layer; returns the new normal, normalised (POV's Perturb_Normal + the tracer's
  * normalisation). NULL or a normal without pattern data returns n unchanged. */
 V3 rt_normal_perturb(const RgNormal *nrm, V3 world_point, V3 n, const RtPatCtx *ctx);
+/* POV's Warp_Normal / UnWarp_Normal: a world normal into the normal pattern's space (through
+ * nrm->xf and the transform warps, as M^T n) and back (inverse transpose), normalised unless
+ * no_bump_scale. Shared by the pattern normals and bump_map (render/image_map.c). */
+V3 rt_normal_to_pattern(const RgNormal *nrm, const RtNormalPattern *np, V3 n);
+V3 rt_normal_from_pattern(const RgNormal *nrm, const RtNormalPattern *np, V3 n);
 
 /* ---- texture maps (RgTexture.tmap; added by the textures builder) -------------------- */
 
