@@ -92,6 +92,25 @@ static void ev_options(const CliOptions *o, EvOptions *eo)
 }
 
 /* Pixel index (0-based) of a +SR/+ER/+SC/+EC value: pixels from 1, or a fraction below 1. */
+/* The source set (with the include path) and the error printer every mode starts from. */
+static Diag *new_diag(const CliOptions *o, SrcSet **src)
+{
+    *src = src_new();
+    Diag *diag = diag_new(*src, stderr);
+    diag_set_quiet_warnings(diag, o->quiet);
+    cli_setup_includes(*src, &o->include_dirs);
+    return diag;
+}
+
+/* ... and the evaluator over them. */
+static Ev *new_ev(const CliOptions *o, SrcSet **src, Diag **diag)
+{
+    *diag = new_diag(o, src);
+    EvOptions eo;
+    ev_options(o, &eo);
+    return ev_new(*src, *diag, &eo);
+}
+
 static int region_index(double v, int size, int is_end)
 {
     int i;
@@ -191,13 +210,9 @@ static int run_render(const CliOptions *o, double t_start)
         img_preload();
     install_signals();
 
-    SrcSet *src = src_new();
-    Diag *diag = diag_new(src, stderr);
-    diag_set_quiet_warnings(diag, o->quiet);
-    cli_setup_includes(src, &o->include_dirs);
-    EvOptions eo;
-    ev_options(o, &eo);
-    Ev *ev = ev_new(src, diag, &eo);
+    SrcSet *src;
+    Diag *diag;
+    Ev *ev = new_ev(o, &src, &diag);
     int rc = 1;
     float *pix = NULL;
 
@@ -294,10 +309,8 @@ int cli_run_dump(const CliOptions *o)
     char *scene = open_scene(o);
     if (!scene)
         return 1;
-    SrcSet *src = src_new();
-    Diag *diag = diag_new(src, stderr);
-    diag_set_quiet_warnings(diag, o->quiet);
-    cli_setup_includes(src, &o->include_dirs);
+    SrcSet *src;
+    Diag *diag = new_diag(o, &src);
     int rc = 1;
     if (o->mode == CLI_DUMP_GRAPH) {
         EvOptions eo;
@@ -352,13 +365,9 @@ int cli_run_trace_pixel(const CliOptions *o)
         free(scene);
         return 2;
     }
-    SrcSet *src = src_new();
-    Diag *diag = diag_new(src, stderr);
-    diag_set_quiet_warnings(diag, o->quiet);
-    cli_setup_includes(src, &o->include_dirs);
-    EvOptions eo;
-    ev_options(o, &eo);
-    Ev *ev = ev_new(src, diag, &eo);
+    SrcSet *src;
+    Diag *diag;
+    Ev *ev = new_ev(o, &src, &diag);
     int rc = 1;
     RtRecorder *rec = rt_rec_new();
     if (rec && ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {
