@@ -43,6 +43,12 @@ static bool hit_uv_step(const RtHit *hit, V3 w, V3 *out)
     double u0, v0, u1, v1;
     h0.p = v3_madd(hit->p, w, -0.5);
     h1.p = v3_madd(hit->p, w, 0.5);
+    /* the step in the primitive's own space, for the uv of shapes that have one: through the
+     * leaf's own transform (exact for top-level objects; inside a transformed CSG it only sets
+     * the filter's width, never where the lookup is) */
+    V3 lw = hit->obj && hit->obj->xf ? xf_inv_dir(hit->obj->xf, w) : w;
+    h0.lp = v3_madd(hit->lp, lw, -0.5);
+    h1.lp = v3_madd(hit->lp, lw, 0.5);
     if (!rt_hit_uv(&h0, &u0, &v0) || !rt_hit_uv(&h1, &u1, &v1))
         return false;
     *out = v3(fold(u1 - u0), fold(v1 - v0), 0.0);

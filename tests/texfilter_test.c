@@ -219,6 +219,7 @@ static void uv_footprint(void **state)
     memset(&h, 0, sizeof h);
     h.t = 3;
     h.p = v3(0, 0, -1);
+    h.lp = h.p;
     h.n = v3(0, 0, -1);
     h.obj = &o;
     h.sub = -1;
