@@ -9,6 +9,14 @@ if ! command -v povray >/dev/null 2>&1; then
 fi
 for f in "$srcdir"/tests/scenes/*.pov; do
     name=$(basename "$f")
+    case "$name" in
+    cam_normal*.pov)
+        # a camera normal {} perturbs the primary rays; the flat-colour scene that
+        # `compare --signature` writes for POV-Ray (cli/sig_export.c) has no way to carry the
+        # perturbation pattern, so POV-Ray's signature would be of a different camera
+        echo "# $name: not compared (camera normal is not exported to the flat-colour scene)"
+        continue ;;
+    esac
     (cd "$(dirname "$f")" && "$PRT" compare --signature "$name" +W160 +H120) >out.txt 2>err.txt
     rc=$?
     if [ $rc -eq 0 ] && grep -q '^result PASS' out.txt; then ok
