@@ -70,6 +70,14 @@ static int object(FILE *f, const RgObject *o, const char *tex, int depth, char *
         fprintf(f, "torus { %.17g, %.17g", o->u.torus.major, o->u.torus.minor);
         if (o->flags & RG_STURM) fputs(" sturm", f);
         break;
+    case RG_POLY_SURF: {
+        int n = o->u.psurf.order, cnt = (n + 1) * (n + 2) * (n + 3) / 6;
+        fprintf(f, "poly { %d, <", n);
+        for (int i = 0; i < cnt; i++) fprintf(f, "%s%.17g", i ? ", " : "", o->u.psurf.c[i]);
+        fputc('>', f);
+        if (o->flags & RG_STURM) fputs(" sturm", f);
+        break;
+    }
     case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE: {
         static const char *const names[] = {"union", "merge", "intersection", "difference"};
         fprintf(f, "%s {\n", names[o->kind - RG_UNION]);

@@ -114,7 +114,7 @@ static int map_find(const SigMaps *m, const RgObject *o)
 static const char *const kind_names[RG__KIND_COUNT] = {
     "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
     "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon"
+    "mesh", "triangle", "smooth_triangle", "polygon", "poly"
 };
 
 /* A scene evaluated and its signature computed: ids[y*w+x] is the 1-based top-level object

@@ -190,7 +190,7 @@ static const char *kind_name(RgKind k)
         [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
         [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection",
         [RG_DIFFERENCE] = "difference", [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle",
-        [RG_SMOOTH_TRIANGLE] = "smooth_triangle", [RG_POLYGON] = "polygon",
+        [RG_SMOOTH_TRIANGLE] = "smooth_triangle", [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
     };
     return (unsigned)k < RG__KIND_COUNT && n[k] ? n[k] : "?";
 }
@@ -236,6 +236,13 @@ static void object(FILE *o, const RgObject *ob, int depth)
         put_num(o, " major ", ob->u.torus.major);
         put_num(o, " minor ", ob->u.torus.minor);
         break;
+    case RG_POLY_SURF: {
+        int n = ob->u.psurf.order, cnt = (n + 1) * (n + 2) * (n + 3) / 6;
+        fprintf(o, " order %d [", n);
+        for (int i = 0; i < cnt; i++) { fputc(' ', o); num(o, ob->u.psurf.c[i]); }
+        fputs(" ]", o);
+        break;
+    }
     case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE:
         fprintf(o, " (%d)", ob->nkids);
         break;

@@ -12,7 +12,7 @@ static const char *obj_kind_name(RgKind k)
         [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
         [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection", [RG_DIFFERENCE] = "difference",
         [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle", [RG_SMOOTH_TRIANGLE] = "smooth_triangle",
-        [RG_POLYGON] = "polygon",
+        [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
     };
     return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
 }
@@ -36,9 +36,9 @@ static int is_unsupported_shape_kw(int kw)
 {
     if (is_mesh_kw(kw)) return 0;
     switch (kw) {
-    case K_bicubic_patch: case K_blob: case K_cubic: case K_height_field: case K_isosurface:
+    case K_bicubic_patch: case K_blob: case K_height_field: case K_isosurface:
     case K_julia_fractal: case K_lathe: case K_parametric:
-    case K_poly: case K_polynomial: case K_prism: case K_quartic: case K_sor:
+    case K_polynomial: case K_prism: case K_sor:
     case K_sphere_sweep: case K_superellipsoid: case K_text: case K_ovus:
     case K_mesh: case K_mesh2: case K_triangle: case K_smooth_triangle: case K_polygon:
         return 1;
@@ -53,6 +53,7 @@ int bld_is_object_kw(int kw)
     case K_sphere: case K_box: case K_plane: case K_cylinder: case K_cone: case K_disc:
     case K_quadric: case K_torus: case K_union: case K_merge: case K_intersection:
     case K_difference: case K_object: case K_light_source:
+    case K_quartic: case K_cubic: case K_poly:
         return 1;
     default:
         return is_mesh_kw(kw) || is_unsupported_shape_kw(kw);
@@ -401,7 +402,7 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         int on = flag_bool(ev, c);
         /* of prt's shapes only the torus solves its equation with Sturm sequences; POV-Ray
          * stops with "Keyword 'sturm' cannot be used with this object." elsewhere */
-        if (on && o->kind != RG_TORUS)
+        if (on && o->kind != RG_TORUS && o->kind != RG_POLY_SURF)
             ev_warning(ev, it->span, "sturm has no effect on a %s: only torus uses it "
                        "(POV-Ray rejects it here)", obj_kind_name(o->kind));
         set_flag(o, RG_STURM, on);
@@ -466,6 +467,39 @@ static void modifiers(Ev *ev, EvCursor *c, RgObject *o, const char *kind)
 }
 
 /* ---- shapes ------------------------------------------------------------------------------- */
+
+/* quartic { <35 coefficients> }  cubic { <20 coefficients> }  poly { Order, <coefficients> }:
+ * the coefficients in POV-Ray's term order; poly orders 2..6 (POV-Ray allows up to 35) */
+static RgObject *poly_surface(Ev *ev, const Ast *block, EvCursor *c)
+{
+    int order = block->op == K_quartic ? 4 : block->op == K_cubic ? 3 : 0;
+    if (block->op == K_poly) {
+        double f = ev_next_float(ev, c);
+        Span os = c->last;
+        if (!(f >= 2 && f <= 35) || f != (double)(int)f)
+            ev_error(ev, os, "poly order must be an integer from 2 to 35, not %g", f);
+        if (f > 6)
+            ev_error(ev, os, "poly of order %d is not supported yet (orders 2 to 6 are)", (int)f);
+        order = (int)f;
+    }
+    int want = (order + 1) * (order + 2) * (order + 3) / 6;
+    const Ast *v = ev_next(ev, c);
+    if (!v)
+        ev_error(ev, c->block, "%s needs a vector of %d coefficients", kw_name(block->op), want);
+    if (v->kind != A_VEC)
+        ev_error(ev, v->span, "%s needs its %d coefficients as a vector < ... >",
+                 kw_name(block->op), want);
+    if ((int)v->nkids != want)
+        ev_error(ev, v->span, "%s of order %d needs %d coefficients, not %d",
+                 kw_name(block->op), order, want, (int)v->nkids);
+    RgObject *o = new_obj(ev, RG_POLY_SURF, block->span);
+    double *co = bld_alloc(ev, sizeof(double) * (size_t)want);
+    for (int i = 0; i < want; i++)
+        co[i] = ev_float(ev, v->kids[i]);
+    o->u.psurf.order = order;
+    o->u.psurf.c = co;
+    return o;
+}
 
 /* sphere { <Center>, Radius }  box { <C1>, <C2> }  plane { <Normal>, Distance }
  * cylinder { <Base>, <Cap>, Radius [open] }  cone { <Base>, Rb, <Cap>, Rc [open] }
@@ -544,6 +578,9 @@ static RgObject *shape(Ev *ev, const Ast *block, EvCursor *c)
         o = new_obj(ev, RG_TORUS, block->span);
         o->u.torus.major = ev_next_float(ev, c);
         o->u.torus.minor = ev_next_float(ev, c);
+        break;
+    case K_quartic: case K_cubic: case K_poly:
+        o = poly_surface(ev, block, c);
         break;
     default:
         ev_error(ev, block->span, "'%s' is not supported yet", kw_name(block->op));

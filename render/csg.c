@@ -21,6 +21,7 @@ static const RtShapeOps *const shape_table[RG__KIND_COUNT] = {
     [RG_TRIANGLE] = &rt_shape_triangle,
     [RG_SMOOTH_TRIANGLE] = &rt_shape_triangle,
     [RG_POLYGON] = &rt_shape_polygon,
+    [RG_POLY_SURF] = &rt_shape_poly,
 };
 
 static inline const RtShapeOps *shape_ops(RgKind k)

@@ -308,7 +308,7 @@ int rt_trace_pixel(const RgScene *scene, const RtOptions *opt, int px, int py, R
 static const char *const kind_names[RG__KIND_COUNT] = {
     "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
     "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon"
+    "mesh", "triangle", "smooth_triangle", "polygon", "poly"
 };
 
 static const char *obj_kind(const RgObject *o)

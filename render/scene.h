@@ -79,6 +79,7 @@ typedef enum RgKind {
     RG_SPHERE, RG_BOX, RG_PLANE, RG_CYLINDER, RG_CONE, RG_DISC, RG_QUADRIC, RG_TORUS,
     RG_UNION, RG_MERGE, RG_INTERSECTION, RG_DIFFERENCE,
     RG_MESH, RG_TRIANGLE, RG_SMOOTH_TRIANGLE, RG_POLYGON,   /* meshes issue: render/mesh.h */
+    RG_POLY_SURF,   /* added 2026-12-14 (H24): quartic, cubic, poly { ORDER, <...> } */
     RG__KIND_COUNT
 } RgKind;
 
@@ -124,6 +125,10 @@ struct RgObject {
         struct { const struct RtMesh *m; } mesh;             /* shared by copies (mesh.h) */
         struct { const struct RtTri *t; } tri;               /* triangle, smooth_triangle */
         struct { const struct RtPoly *p; } poly;
+        /* added 2026-12-14 (H24): the polynomial surface sum c[m] x^i y^j z^k = 0 of the given
+         * order (2..6), terms in POV-Ray's order (i, then j, then k descending; i+j+k <= order),
+         * C(order+3, 3) of them; shared by copies */
+        struct { int order; const double *c; } psurf;
     } u;
 };
 

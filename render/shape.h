@@ -26,6 +26,7 @@ typedef struct RtShapeOps {
 
 extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_cone,
     rt_shape_disc, rt_shape_quadric, rt_shape_torus;
+extern const RtShapeOps rt_shape_poly;      /* added 2026-12-14 (H24): RG_POLY_SURF */
 
 /* NULL for CSG kinds. */
 const RtShapeOps *rt_shape_ops(RgKind k);
