@@ -317,16 +317,6 @@ static void count_query(const RtAccel *a, const Query *q, uint64_t visits)
                           memory_order_relaxed);
 }
 
-/* rt_skip_mask, inline */
-static inline unsigned skip_mask(unsigned ray_flags)
-{
-    unsigned m = 0;
-    if (ray_flags & RT_RAY_SHADOW) m |= RG_NO_SHADOW;
-    if (ray_flags & RT_RAY_CAMERA) m |= RG_NO_IMAGE;
-    if (ray_flags & RT_RAY_REFLECT) m |= RG_NO_REFLECTION;
-    return m;
-}
-
 /* A query for ray within (tmin, ...). */
 static inline void query_init(Query *q, const RtAccel *a, const RtRay *ray, double tmin,
                               unsigned flags)
@@ -335,7 +325,7 @@ static inline void query_init(Query *q, const RtAccel *a, const RtRay *ray, doub
     q->o = ray->o;
     q->d = ray->d;
     q->tmin = tmin;
-    q->skip = skip_mask(flags);
+    q->skip = rt_skip_mask(flags);
     q->found = false;
     q->best_pxf = NULL;
     q->tests = 0;

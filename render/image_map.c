@@ -21,8 +21,7 @@ static double wrap(double val, double lim)
     return t;
 }
 
-/* Angle of (x, z) from +x towards +z, in [0, 2 pi) (the image maps' theta). */
-static double xz_angle(double x, double z, double len)
+double rt_xz_angle(double x, double z, double len)
 {
     if (z == 0.0)
         return x > 0 ? 0.0 : M_PI;
@@ -57,7 +56,7 @@ static bool spherical_map(const RtImageMap *m, V3 p, double *u, double *v)
     double x = p.x / len, y = p.y / len, z = p.z / len;
     double phi = 0.5 + asin(y) / M_PI;
     double lxz = sqrt(x * x + z * z);
-    double th = lxz == 0.0 ? 0.0 : xz_angle(x, z, lxz) / (2.0 * M_PI);
+    double th = lxz == 0.0 ? 0.0 : rt_xz_angle(x, z, lxz) / (2.0 * M_PI);
     *u = th * m->width;
     *v = phi * m->height;
     return true;
@@ -75,7 +74,7 @@ static bool cylindrical_map(const RtImageMap *m, V3 p, double *u, double *v)
     double lxz = sqrt(x * x + z * z);
     if (lxz == 0.0)
         return false;
-    *u = xz_angle(x, z, lxz) / (2.0 * M_PI) * m->width;
+    *u = rt_xz_angle(x, z, lxz) / (2.0 * M_PI) * m->width;
     return true;
 }
 
@@ -84,9 +83,11 @@ static bool torus_map(const RtImageMap *m, V3 p, double *u, double *v)
     double len = sqrt(p.x * p.x + p.z * p.z);
     if (len == 0.0)
         return false;
-    double th = xz_angle(p.x, p.z, len);
+    double th = rt_xz_angle(p.x, p.z, len);
     double x = len - m->torus_r0;
     double l2 = sqrt(x * x + p.y * p.y);
+    if (l2 == 0.0)
+        return false;               /* on the core circle: no direction */
     double phi = acos(-x / l2);
     if (p.y > 0.0)
         phi = 2.0 * M_PI - phi;
@@ -109,8 +110,8 @@ static bool map_uv(const RtImageMap *m, V3 p, double *u, double *v)
 bool rt_image_map_pos(const RtImageMap *m, V3 p, double *x, double *y)
 {
     double u, v;
-    if (!map_uv(m, p, &u, &v))
-        return false;
+    if (!map_uv(m, p, &u, &v) || !isfinite(u) || !isfinite(v))
+        return false;               /* NaN/inf points (singular transforms) never index pixels */
     u += m->off_u + IMG_EPS;
     v += m->off_v + IMG_EPS;
     if (m->once && (u >= m->w || v >= m->h || u < 0.0 || v < 0.0))
@@ -262,22 +263,32 @@ static bool uv_of(const void *self, V3 p, double *u, double *v)
     return true;
 }
 
+/* Stored in `tex` when the filtered copy cannot be made, so that no later lookup retries (and
+ * takes the module's lock) again: the exact path is used instead. */
+static char tex_failed_mark;
+#define TEX_FAILED ((ImgTexture *)(void *)&tex_failed_mark)
+
 static const ImgTexture *filtered_tex(const RtImageMap *m)
 {
     RtImageMap *mm = (RtImageMap *)m;      /* only the lazily made `tex` changes */
     ImgTexture *t = atomic_load_explicit(&mm->tex, memory_order_acquire);
+    if (t == TEX_FAILED)
+        return NULL;
     if (t || m->index || m->w <= 0 || m->h <= 0)
         return t;
     ImgBuf lin = {m->w, m->h, 4, (float *)m->pix};
     char err[256];
     ImgTexture *n = img_texture_new(&lin, err, sizeof err);
-    if (!n)
+    if (!n) {
+        ImgTexture *none = NULL;
+        atomic_compare_exchange_strong(&mm->tex, &none, TEX_FAILED);
         return NULL;
+    }
     ImgTexture *expect = NULL;
     if (atomic_compare_exchange_strong(&mm->tex, &expect, n))
         return n;
     img_texture_free(n);
-    return expect;
+    return expect == TEX_FAILED ? NULL : expect;
 }
 
 /* FILTERED LOOKUP CALL SITE (H19): used only when ctx->footprint > 0. Palette images are not

@@ -22,6 +22,10 @@ V3 rt_bump_map_perturb(const RgNormal *nrm, V3 world_point, V3 n, const RtPatCtx
  * mesh/mesh2 uv_vectors, ... false when the object has none (POV then uses <0,0>). */
 bool rt_hit_uv(const void *hit, double *u, double *v);
 
+/* Angle of (x, z) from +x towards +z, in [0, 2 pi), len = |(x, z)| > 0: the theta of the
+ * spherical/cylindrical/torus image maps and of the sphere's uv. */
+double rt_xz_angle(double x, double z, double len);
+
 /* ---- added by H15 (images): the map data the builder (eval/bld_image.c) fills ----------- */
 #include <stdint.h>
 #include <stdatomic.h>

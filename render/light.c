@@ -138,7 +138,7 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
             const void *id;
             const RgInterior *in;
             rt_interiors_for(o, &id, &in);
-            RtRGB filt = rt_shadow_texture(tex, in, id, &ins, h.p, rawn, dir, h.t);
+            RtRGB filt = rt_shadow_texture(tex, in, id, &ins, h.p, rawn, dir, h.t, &h);
             if (t->rec)
                 rt_rec_shadow_filter(t->rec, o, dist - depth + h.t, filt);
             filtered = 1;

@@ -561,20 +561,21 @@ void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, 
 
 /* ComputeShadowTexture: how much of the light one transparent texture lets through. */
 RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *in_id,
-                        const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth)
+                        const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth,
+                        const RtHit *hit)
 {
     if (tex && tex->tmap) {
         const RgTexture *ta, *tb;
         double wa = 1, wb = 0;
-        if (tmap_pick(tex, NULL, ipoint, rawn, dir, 0.0, &ta, &tb, &wa, &wb) == 1)
-            return rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth);
-        return rgb_add(rgb_scale(rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth), wa),
-                       rgb_scale(rt_shadow_texture(tb, in, in_id, ray_ins, ipoint, rawn, dir, depth), wb));
+        if (tmap_pick(tex, hit, ipoint, rawn, dir, 0.0, &ta, &tb, &wa, &wb) == 1)
+            return rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth, hit);
+        return rgb_add(rgb_scale(rt_shadow_texture(ta, in, in_id, ray_ins, ipoint, rawn, dir, depth, hit), wa),
+                       rgb_scale(rt_shadow_texture(tb, in, in_id, ray_ins, ipoint, rawn, dir, depth, hit), wb));
     }
     RtRGB acc = rgb1(1.0);
     for (const RgTexture *ly = tex; ly; ly = ly->next_layer) {
         RgColor pc;
-        RtPigCtx pctx = {rawn, dir, NULL, 0};
+        RtPigCtx pctx = {rawn, dir, hit, 0};
         if (rt_pigment(ly->pigment, ipoint, &pctx, &pc))
             acc = rgb_mul(acc, rgb_add(rgb_scale(rgb_of(pc), pc.f), rgb1(pc.t)));
         if (in && in->caustics != 0.0) {

@@ -141,9 +141,11 @@ void rt_trace_sample(RtThread *t, double px, double py, RtSample *out);
 /* POV's ComputeLightedTexture for one texture at a hit: colour and transmittance. */
 void rt_shade(RtThread *t, RtTRay *ray, const RtHit *hit, const RgTexture *tex, V3 rawn,
               double weight, RtSample *out);
-/* Shadow filtering through one texture (ComputeShadowTexture). */
+/* Shadow filtering through one texture (ComputeShadowTexture); hit (the shadow ray's hit, for
+ * uv_mapping) may be NULL. */
 RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *in_id,
-                        const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth);
+                        const RtInteriors *ray_ins, V3 ipoint, V3 rawn, V3 dir, double depth,
+                        const RtHit *hit);
 void rt_reflect(RtThread *t, RtTRay *ray, const RgFinish *f, V3 ipoint, V3 n, V3 rawn, double weight,
                 RtRGB *out);
 

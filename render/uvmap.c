@@ -16,17 +16,8 @@ static void sphere_uv(const RgObject *o, V3 lp, double *u, double *v)
     *v = 0.5 + asin(y) / M_PI;
     double l2 = x * x + z * z;
     double th = 0.0;
-    if (l2 > 1.0e-10) {
-        l2 = sqrt(l2);
-        if (z == 0.0)
-            th = x > 0 ? 0.0 : M_PI;
-        else {
-            th = acos(x / l2);
-            if (z < 0.0)
-                th = 2.0 * M_PI - th;
-        }
-        th /= 2.0 * M_PI;
-    }
+    if (l2 > 1.0e-10)
+        th = rt_xz_angle(x, z, sqrt(l2)) / (2.0 * M_PI);
     *u = th;
 }
 
