@@ -166,7 +166,8 @@ void bld_bump_map(Ev *ev, const Ast *block, RtNormalPattern *np);
 void bld_material_map(Ev *ev, const Ast *block, RgTexture *t);
 
 /* ---- fn_pattern.c (textures issue, functions): `function { ... }` as a pattern ---- */
-/* it is the A_FUNCTION item (already consumed from c): sets pat->kind = RT_PAT_CALLBACK with
+/* it is the A_FUNCTION item (already consumed from c); pat has been reset to RT_PAT_CALLBACK by
+ * the caller (warps and noise generator given before it kept): sets pat->kind = RT_PAT_CALLBACK with
  * a compiled, thread-safe cb/cb_ctx (cb_raw 0: POV's wrap of values outside [0,1]). */
 void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat);
 

@@ -16,13 +16,8 @@ void bld_function_pattern(Ev *ev, EvCursor *c, const Ast *it, RtPattern *pat)
                  fn->cerr ? fn->cerr : "this function cannot be used as a pattern");
     if (fn->prog->ncomp != 1)
         ev_error(ev, it->span, "a function pattern must return a float (use a member such as .red)");
-    /* keep the warps and noise generator given before it (as for any pattern keyword) */
-    const RtWarp *warps = pat->warps;
-    int nwarps = pat->nwarps, ng = pat->noise_generator;
-    rt_pattern_init(pat, RT_PAT_CALLBACK);
-    pat->warps = warps;
-    pat->nwarps = nwarps;
-    pat->noise_generator = ng;
+    /* the caller has reset pat to RT_PAT_CALLBACK, keeping earlier warps (bld_pattern.c) */
+    pat->kind = RT_PAT_CALLBACK;
     pat->cb = rt_fn_pattern;
     pat->cb_ctx = (void *)fn->prog;
     pat->cb_raw = 0;
