@@ -42,9 +42,10 @@ int img_compare(const ImgBuf *a, const ImgBuf *b, double thresh, ImgDiff *out,
  * img_preload() starts loading it on a background thread and returns at once, so that the load
  * overlaps other work; it does nothing when a load has already started. */
 void img_preload(void);
-/* Waits until a load that img_preload() started has ended (returns at once when none did).
- * Call it before the process exits on a path that made no img_* call: exiting while the
- * loader thread is still running the libraries' constructors is not safe. */
+/* Waits until a load that img_preload() started has ended and its thread has exited (returns
+ * at once when none did). Call it before the process exits, on every path that called
+ * img_preload(): exiting while the loader thread runs (the libraries' constructors, or its
+ * thread-local destructors) is not safe. */
 void img_preload_wait(void);
 
 /* Added by H19: filtered texture lookups by OpenImageIO's TextureSystem, for the opt-in

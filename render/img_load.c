@@ -66,6 +66,12 @@ static pthread_mutex_t img_lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_cond_t img_loaded = PTHREAD_COND_INITIALIZER;
 static int img_state = IMG_IDLE;
 static ImgModule img_module;
+/* The loader thread, joinable: img_preload_wait() joins it, so that the thread has ended, and
+ * the thread-local destructors the libraries registered have run, before the process exits
+ * (log4cplus, loaded with OpenImageIO, crashes when its exit handler and the loader thread's
+ * TSD destructor run at once). */
+static pthread_t img_loader;
+static int img_loader_live;     /* started and not joined yet; under img_lock */
 
 static void set_err(char *err, size_t errlen, const char *msg)
 {
@@ -185,11 +191,16 @@ void img_preload(void)
     pthread_t t;
     int started = 0;
     if (pthread_attr_init(&attr) == 0) {
-        pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
         started = pthread_create(&t, &attr, loader_thread, NULL) == 0;
         pthread_attr_destroy(&attr);
     }
     pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (started) {
+        pthread_mutex_lock(&img_lock);
+        img_loader = t;
+        img_loader_live = 1;
+        pthread_mutex_unlock(&img_lock);
+    }
     if (!started) {             /* no thread: load here and now */
         load_module(&img_module);
         finish_load();
@@ -201,7 +212,12 @@ void img_preload_wait(void)
     pthread_mutex_lock(&img_lock);
     while (img_state == IMG_LOADING)
         pthread_cond_wait(&img_loaded, &img_lock);
+    int join = img_loader_live;
+    img_loader_live = 0;
+    pthread_t t = img_loader;
     pthread_mutex_unlock(&img_lock);
+    if (join)
+        pthread_join(t, NULL);
 }
 
 /* The loaded module (loading it now when nobody has started to), or NULL with err set. */
