@@ -605,12 +605,6 @@ static void print_loc(Repl *r, Span sp)
     printf("%s:%d:%d", f->path, line, col);
 }
 
-static const char *const kind_names[RG__KIND_COUNT] = {
-    "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-    "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon"
-};
-
 static void cmd_objects(Repl *r)
 {
     const RgScene *s = ev_scene(r->ev);
@@ -618,7 +612,7 @@ static void cmd_objects(Repl *r)
     printf("%d object(s), %d light(s)\n", s->nobjects, s->nlights);
     for (int i = 0; i < s->nobjects; i++) {
         const RgObject *o = s->objects[i];
-        printf("  %3d  %-14s ", i + 1, o->kind < RG__KIND_COUNT ? kind_names[o->kind] : "?");
+        printf("  %3d  %-14s ", i + 1, rg_kind_name(o->kind));
         print_loc(r, o->span);
         if (o->nkids) printf("  (%d children)", o->nkids);
         putchar('\n');

@@ -111,12 +111,6 @@ static int map_find(const SigMaps *m, const RgObject *o)
     return lo < m->n && m->v[lo].o == o ? m->v[lo].top : -1;
 }
 
-static const char *const kind_names[RG__KIND_COUNT] = {
-    "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-    "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon", "poly"
-};
-
 /* A scene evaluated and its signature computed: ids[y*w+x] is the 1-based top-level object
  * seen (nobjects+1 for a primitive outside the list), 0 for nothing. */
 typedef struct SigRun {
@@ -259,7 +253,7 @@ static int run_signature(const CliOptions *o, const char *out, int exr)
         sig_location(&r, ob, loc, sizeof loc);
         snprintf(hex, sizeof hex, "#%02x%02x%02x", c[0], c[1], c[2]);
         printf("%-8s %4d  %-15s %-30s %ld\n", hex, i + 1,
-               ob->kind < RG__KIND_COUNT ? kind_names[ob->kind] : "?", loc, r.count[i]);
+               rg_kind_name(ob->kind), loc, r.count[i]);
     }
     if (r.unmapped) printf("(%ld pixel(s) hit a primitive outside the object list)\n", r.unmapped);
     sig_free(&r);
@@ -438,7 +432,7 @@ static int compare_signature(const CliOptions *o)
             char loc[512];
             sig_location(&r, rg->objects[i], loc, sizeof loc);
             printf("  object %d %s %s: prt %ld pixels, povray %ld\n", i + 1,
-                   rg->objects[i]->kind < RG__KIND_COUNT ? kind_names[rg->objects[i]->kind] : "?",
+                   rg_kind_name(rg->objects[i]->kind),
                    loc, r.count[i], pcount[i]);
         }
     int pass = (double)inner <= 0.001 * (double)n;

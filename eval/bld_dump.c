@@ -182,23 +182,11 @@ static void interior(FILE *o, const RgInterior *in, int depth)
     fputc('\n', o);
 }
 
-static const char *kind_name(RgKind k)
-{
-    static const char *const n[RG__KIND_COUNT] = {
-        [RG_SPHERE] = "sphere", [RG_BOX] = "box", [RG_PLANE] = "plane",
-        [RG_CYLINDER] = "cylinder", [RG_CONE] = "cone", [RG_DISC] = "disc",
-        [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
-        [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection",
-        [RG_DIFFERENCE] = "difference", [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle",
-        [RG_SMOOTH_TRIANGLE] = "smooth_triangle", [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
-    };
-    return (unsigned)k < RG__KIND_COUNT && n[k] ? n[k] : "?";
-}
 
 static void object(FILE *o, const RgObject *ob, int depth)
 {
     ind(o, depth);
-    fputs(kind_name(ob->kind), o);
+    fputs(rg_kind_name(ob->kind), o);
     switch (ob->kind) {
     case RG_SPHERE:
         put_vec(o, " center ", ob->u.sphere.center);

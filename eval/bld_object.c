@@ -4,18 +4,6 @@
 #include "eval/bld.h"
 #include "render/mesh.h"
 
-static const char *obj_kind_name(RgKind k)
-{
-    static const char *const names[RG__KIND_COUNT] = {
-        [RG_SPHERE] = "sphere", [RG_BOX] = "box", [RG_PLANE] = "plane",
-        [RG_CYLINDER] = "cylinder", [RG_CONE] = "cone", [RG_DISC] = "disc",
-        [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
-        [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection", [RG_DIFFERENCE] = "difference",
-        [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle", [RG_SMOOTH_TRIANGLE] = "smooth_triangle",
-        [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
-    };
-    return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
-}
 
 static int is_csg(RgKind k)
 {
@@ -267,13 +255,13 @@ static void modifier_inverse(Ev *ev, const Ast *it, RgObject *o)
     if (p == o) {
         /* as POV-Ray, the patch is left as it is */
         ev_warning(ev, it->span, "cannot invert a patch object: inverse has no effect on a %s "
-                   "(it has no inside%s)", obj_kind_name(o->kind),
+                   "(it has no inside%s)", rg_kind_name(o->kind),
                    o->kind == RG_MESH ? "; give the mesh an inside_vector" : "");
         return;
     }
     if (p)
         ev_warning(ev, it->span, "cannot invert a patch object: inverse has no effect on the %s "
-                   "in this %s", obj_kind_name(p->kind), obj_kind_name(o->kind));
+                   "in this %s", rg_kind_name(p->kind), rg_kind_name(o->kind));
     o->flags ^= RG_INVERSE;
 }
 
@@ -392,7 +380,7 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         int on = flag_bool(ev, c);
         if (on && is_patch(o))
             ev_warning(ev, it->span, "hollow has no effect on a %s: it has no inside",
-                       obj_kind_name(o->kind));
+                       rg_kind_name(o->kind));
         set_flag(o, RG_HOLLOW, on);
         o->flags |= RG_HOLLOW_SET;
         return 1;
@@ -404,7 +392,7 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
          * stops with "Keyword 'sturm' cannot be used with this object." elsewhere */
         if (on && o->kind != RG_TORUS && o->kind != RG_POLY_SURF)
             ev_warning(ev, it->span, "sturm has no effect on a %s: only torus uses it "
-                       "(POV-Ray rejects it here)", obj_kind_name(o->kind));
+                       "(POV-Ray rejects it here)", rg_kind_name(o->kind));
         set_flag(o, RG_STURM, on);
         return 1;
     }
@@ -596,7 +584,7 @@ static void csg_add(Ev *ev, RgObject *o, Value *v, const Ast *it)
         return;
     }
     if (v->kind != V_OBJECT)
-        ev_error(ev, it->span, "expected an object in %s, not a %s", obj_kind_name(o->kind),
+        ev_error(ev, it->span, "expected an object in %s, not a %s", rg_kind_name(o->kind),
                  ev_kind_name(v->kind));
     RgObject *k = v->u.obj;
     BldObj *kb = (BldObj *)k;
@@ -695,7 +683,7 @@ void bld_object_value(Ev *ev, const Ast *block, Value *out)
     } else {
         o = shape(ev, block, &c);
     }
-    modifiers(ev, &c, o, obj_kind_name(o->kind));
+    modifiers(ev, &c, o, rg_kind_name(o->kind));
     out->kind = V_OBJECT;
     out->n = 0;
     out->u.obj = o;

@@ -149,12 +149,6 @@ static void print_loc(Ev *ev, FILE *out, Span sp)
     fprintf(out, "%s:%d:%d", f->path, line, col);
 }
 
-static const char *const kind_names[RG__KIND_COUNT] = {
-    "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-    "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon"
-};
-
 int ev_show(Ev *ev, const char *name, FILE *out)
 {
     Value *v = ev_lookup(ev, name);
@@ -164,7 +158,7 @@ int ev_show(Ev *ev, const char *name, FILE *out)
     case V_OBJECT:
         if (v->u.obj) {
             const RgObject *o = v->u.obj;
-            fprintf(out, "object { %s", o->kind < RG__KIND_COUNT ? kind_names[o->kind] : "?");
+            fprintf(out, "object { %s", rg_kind_name(o->kind));
             if (o->nkids) fprintf(out, " of %d", o->nkids);
             fputs(" }, made at ", out);
             print_loc(ev, out, o->span);

@@ -305,15 +305,9 @@ int rt_trace_pixel(const RgScene *scene, const RtOptions *opt, int px, int py, R
 
 /* ---- printing ----------------------------------------------------------------------------- */
 
-static const char *const kind_names[RG__KIND_COUNT] = {
-    "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-    "union", "merge", "intersection", "difference",
-    "mesh", "triangle", "smooth_triangle", "polygon", "poly"
-};
-
 static const char *obj_kind(const RgObject *o)
 {
-    return o->kind < RG__KIND_COUNT ? kind_names[o->kind] : "object";
+    return rg_kind_name(o->kind);
 }
 
 /* A number as %.6g, without "-0". */

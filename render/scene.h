@@ -80,6 +80,10 @@ typedef enum RgKind {
     RG_UNION, RG_MERGE, RG_INTERSECTION, RG_DIFFERENCE,
     RG_MESH, RG_TRIANGLE, RG_SMOOTH_TRIANGLE, RG_POLYGON,   /* meshes issue: render/mesh.h */
     RG_POLY_SURF,   /* added 2026-12-14 (H24): quartic, cubic, poly { ORDER, <...> } */
+    /* added 2026-12-20 (seams for the T2 shapes; each shape's owner fills its struct) */
+    RG_PRISM, RG_LATHE, RG_SOR,         /* sweeps: render/shape_sweep*.c (struct RgSweep) */
+    RG_BLOB,                            /* render/shape_blob.c (struct RgBlob) */
+    RG_SUPERELLIPSOID,                  /* render/shape_superellipsoid.c */
     RG__KIND_COUNT
 } RgKind;
 
@@ -98,6 +102,11 @@ enum {
 };
 
 typedef struct RgObject RgObject;
+
+/* "sphere", "box", ... as the SDL spells the kind; "object" for a value outside the enum
+ * (render/scene.c: the one table; a new kind adds its name there). */
+const char *rg_kind_name(RgKind k);
+
 struct RgObject {
     RgKind kind;
     unsigned flags;
@@ -129,6 +138,10 @@ struct RgObject {
          * order (2..6), terms in POV-Ray's order (i, then j, then k descending; i+j+k <= order),
          * C(order+3, 3) of them; shared by copies */
         struct { int order; const double *c; } psurf;
+        /* added 2026-12-20: prism, lathe, sor (the type is the owner's; shared by copies) */
+        struct { const struct RgSweep *s; } sweep;
+        struct { const struct RgBlob *b; } blob;                /* shared by copies */
+        struct { double e, n; } superellipsoid;                 /* east-west, north-south exponents */
     } u;
 };
 
@@ -146,9 +159,20 @@ typedef struct RgLight {
     double fade_distance, fade_power;   /* 0: off */
     int media_interaction, media_attenuation;
     Span span;
+    /* added 2026-12-20: area_light AXIS1, AXIS2, SIZE1, SIZE2 (size1 == 0: a point light) */
+    V3 area_axis1, area_axis2;
+    int area_size1, area_size2;
+    int adaptive;               /* adaptive N; -1 when not given (POV: every sample) */
+    int jitter, circular, orient;
+    int area_illumination;
 } RgLight;
 
-typedef enum RgCameraKind { RG_CAM_PERSPECTIVE, RG_CAM_ORTHOGRAPHIC } RgCameraKind;
+typedef enum RgCameraKind {
+    RG_CAM_PERSPECTIVE, RG_CAM_ORTHOGRAPHIC,
+    /* added 2026-12-20 (camera types; render/camera.c) */
+    RG_CAM_FISHEYE, RG_CAM_ULTRA_WIDE_ANGLE, RG_CAM_OMNIMAX, RG_CAM_PANORAMIC,
+    RG_CAM_CYLINDER, RG_CAM_SPHERICAL
+} RgCameraKind;
 
 /* Fully resolved by the evaluator (look_at, sky, angle, right/up handedness already applied):
  * the primary ray through image coordinates (sx, sy) in [-0.5, 0.5] (sx to the right, sy up)
@@ -158,6 +182,10 @@ typedef struct RgCamera {
     RgCameraKind kind;
     V3 location, direction, right, up;
     const RgNormal *normal;     /* added by H20: camera normal {} perturbing the primary rays, or NULL */
+    /* added 2026-12-20 (camera types): the angle as given (degrees; horizontal, and vertical
+     * for spherical), cylinder type 1..4, and the unit basis the non-planar types use */
+    double angle, v_angle;
+    int cyl_type;
 } RgCamera;
 
 /* ---- the scene ------------------------------------------------------------------------- */
@@ -193,6 +221,9 @@ typedef struct RgScene {
     int nsky;
     Xform *sky_xf;                  /* sky_sphere transforms (ray direction -> pigment space), or NULL */
     RgColor sky_emission;           /* sky_sphere emission (POV-Ray default rgb 1) */
+    /* added 2026-12-20: fogs in source order (render/fog.c owns struct RgFog), or NULL */
+    const struct RgFog *const *fogs;
+    int nfogs;
 } RgScene;
 
 #endif

@@ -6,15 +6,6 @@
 #include "render/tolerance.h"
 #include "render/trace.h"
 
-static const char *kind_name(RgKind k)
-{
-    static const char *const names[RG__KIND_COUNT] = {
-        "sphere", "box", "plane", "cylinder", "cone", "disc", "quadric", "torus",
-        "union", "merge", "intersection", "difference",
-        "mesh", "triangle", "smooth_triangle", "polygon"
-    };
-    return (unsigned)k < RG__KIND_COUNT ? names[k] : "object";
-}
 
 /* What can make use of interior `in` under o: light passing through some primitive carrying
  * it (ior, fade), or a fresnel reflection on one (ior alone). Texture maps count as both. */
@@ -71,7 +62,7 @@ static int check_interiors(const RgObject *o, const RgInterior *parent, RtCheckW
             snprintf(msg, sizeof msg,
                      "interior %s %s no effect: no pigment of this %s filters or transmits light "
                      "(give it rgbf or rgbt)", what, ior_idle && fade_idle ? "have" : "has",
-                     kind_name(o->kind));
+                     rg_kind_name(o->kind));
             warn(ctx, o->span, msg);
             n++;
         }
@@ -121,7 +112,7 @@ static int check_distance(const RgObject *o, V3 cam, RtCheckWarn warn, void *ctx
         char msg[320];
         snprintf(msg, sizeof msg,
                  "this %s lies entirely more than 1e7 units from the camera (%.3g): hits that far "
-                 "are dropped (POV-Ray's limit), so camera rays never reach it", kind_name(o->kind), d);
+                 "are dropped (POV-Ray's limit), so camera rays never reach it", rg_kind_name(o->kind), d);
         warn(ctx, o->span, msg);
         return 1;
     }

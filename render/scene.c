@@ -1,0 +1,17 @@
+/* scene.c — the render graph's one table of object-kind names (messages, dumps, REPL, signatures). */
+#include "render/scene.h"
+
+const char *rg_kind_name(RgKind k)
+{
+    static const char *const names[RG__KIND_COUNT] = {
+        [RG_SPHERE] = "sphere", [RG_BOX] = "box", [RG_PLANE] = "plane",
+        [RG_CYLINDER] = "cylinder", [RG_CONE] = "cone", [RG_DISC] = "disc",
+        [RG_QUADRIC] = "quadric", [RG_TORUS] = "torus", [RG_UNION] = "union",
+        [RG_MERGE] = "merge", [RG_INTERSECTION] = "intersection", [RG_DIFFERENCE] = "difference",
+        [RG_MESH] = "mesh", [RG_TRIANGLE] = "triangle", [RG_SMOOTH_TRIANGLE] = "smooth_triangle",
+        [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
+        [RG_PRISM] = "prism", [RG_LATHE] = "lathe", [RG_SOR] = "sor", [RG_BLOB] = "blob",
+        [RG_SUPERELLIPSOID] = "superellipsoid",
+    };
+    return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
+}
