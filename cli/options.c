@@ -162,6 +162,8 @@ void cli_options_init(CliOptions *o)
     o->quality = 9;
     o->initial_frame = o->final_frame = 1;
     o->final_clock = 1.0;
+    o->subset_start = o->subset_end = -1;
+    o->frame_step = 1;
     o->start_row = o->end_row = o->start_col = o->end_col = -1;
     o->min_psnr = 35.0;
     o->max_off = 0.01;
@@ -297,6 +299,7 @@ char *cli_scene_path(const char *input)
 typedef enum NumId {
     N_WIDTH, N_HEIGHT, N_AA_THRESH, N_AA_METHOD, N_AA_GAMMA, N_AA_DEPTH, N_JITTER_AMOUNT,
     N_THREADS, N_QUALITY, N_CLOCK, N_INIT_FRAME, N_FINAL_FRAME, N_INIT_CLOCK, N_FINAL_CLOCK,
+    N_SUBSET_START, N_SUBSET_END, N_FRAME_STEP,
     N_SR, N_ER, N_SC, N_EC, N_BITS,
     N_LONG_THREADS,     /* --threads also takes 0 (one per core) */
     N_MIN_PSNR, N_MAX_OFF,
@@ -327,6 +330,9 @@ static const NumSpec nums[N_COUNT] = {
     [N_FINAL_FRAME] = INT_FIELD(final_frame, -1000000000, 1000000000),
     [N_INIT_CLOCK] = DBL_FIELD(initial_clock, -1e300, 1e300),
     [N_FINAL_CLOCK] = DBL_FIELD(final_clock, -1e300, 1e300),
+    [N_SUBSET_START] = DBL_FIELD(subset_start, 0.0, 1e9),
+    [N_SUBSET_END] = DBL_FIELD(subset_end, 0.0, 1e9),
+    [N_FRAME_STEP] = INT_FIELD(frame_step, -1000000000, 1000000000),
     [N_SR] = DBL_FIELD(start_row, 0.0, 1e9),
     [N_ER] = DBL_FIELD(end_row, 0.0, 1e9),
     [N_SC] = DBL_FIELD(start_col, 0.0, 1e9),
@@ -371,6 +377,12 @@ static int set_num(CliOptions *o, NumId id, const char *v, NameStyle style, cons
             return usage(where, "value out of range %s'%s' (%g to %g)", in, name, s->lo, s->hi);
         memcpy(field, &dx, sizeof dx);
     }
+    if (id == N_CLOCK)          /* the animation words tell a given value from the default */
+        o->clock_set = 1;
+    else if (id == N_INIT_FRAME)
+        o->initial_frame_set = 1;
+    else if (id == N_FINAL_FRAME)
+        o->final_frame_set = 1;
     return 0;
 }
 
@@ -384,6 +396,7 @@ typedef enum SwKind {
     SW_IGNORE,          /* accepted with anything after it, ignored */
     SW_IGNORE_NUM,      /* accepted with an optional number, ignored */
     SW_HEADER,          /* +HI: accepted with a warning */
+    SW_CYCLIC,          /* +KC / -KC: cyclic animation */
     SW_HELP
 } SwKind;
 
@@ -405,10 +418,10 @@ static const SwDef switches[] = {
     {"GW", SW_IGNORE}, {"GP", SW_IGNORE}, {"GI", SW_IGNORE}, {"TH", SW_IGNORE},
     {"RVP", SW_IGNORE}, {"RF", SW_IGNORE}, {"HR", SW_IGNORE}, {"MV", SW_IGNORE_NUM},
     {"MB", SW_IGNORE_NUM}, {"MI", SW_IGNORE_NUM}, {"WL", SW_IGNORE_NUM}, {"X", SW_IGNORE_NUM},
-    {"P", SW_IGNORE_NUM}, {"C", SW_IGNORE_NUM}, {"B", SW_IGNORE_NUM}, {"KC", SW_IGNORE_NUM},
+    {"P", SW_IGNORE_NUM}, {"C", SW_IGNORE_NUM}, {"B", SW_IGNORE_NUM}, {"KC", SW_CYCLIC},
     {"UD", SW_IGNORE_NUM}, {"UF", SW_IGNORE_NUM}, {"UO", SW_IGNORE_NUM}, {"UL", SW_IGNORE_NUM},
-    {"UV", SW_IGNORE_NUM}, {"UR", SW_IGNORE_NUM}, {"SU", SW_IGNORE_NUM}, {"SF", SW_IGNORE_NUM},
-    {"EF", SW_IGNORE_NUM}, {"SP", SW_IGNORE_NUM}, {"EP", SW_IGNORE_NUM}, {"STP", SW_IGNORE_NUM},
+    {"UV", SW_IGNORE_NUM}, {"UR", SW_IGNORE_NUM}, {"SU", SW_IGNORE_NUM}, {"SF", N_SUBSET_START},
+    {"EF", N_SUBSET_END}, {"SP", SW_IGNORE_NUM}, {"EP", SW_IGNORE_NUM}, {"STP", N_FRAME_STEP},
 };
 
 static const SwDef *find_switch(const char *body)
@@ -484,6 +497,11 @@ int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
     case SW_HELP:
         o->mode = CLI_HELP;
         return 0;
+    case SW_CYCLIC:
+        if (*v)
+            return usage(where, "unknown option '%s'", arg);
+        o->cyclic = on;
+        return 0;
     case SW_IGNORE:
         return 0;
     case SW_IGNORE_NUM: {
@@ -501,7 +519,7 @@ int cli_apply_switch(CliOptions *o, const char *arg, const char *where)
 /* What a setting does when it is not one of the NumId numbers. */
 typedef enum SetKind {
     ST_INPUT = N_COUNT, ST_OUTPUT, ST_AA, ST_JITTER, ST_LIBPATH, ST_DECLARE, ST_DISPLAY,
-    ST_VERBOSE, ST_FILETYPE, ST_ALPHA, ST_TO_FILE, ST_HEADER, ST_IGNORE
+    ST_VERBOSE, ST_FILETYPE, ST_ALPHA, ST_TO_FILE, ST_HEADER, ST_CYCLIC, ST_IGNORE
 } SetKind;
 
 /* kind: a NumId (Width=640 sets the number) or a SetKind */
@@ -531,9 +549,9 @@ static const struct { const char *key; int kind; } settings[] = {
     {"All_Console", ST_IGNORE}, {"Debug_File", ST_IGNORE}, {"Fatal_File", ST_IGNORE},
     {"Render_File", ST_IGNORE}, {"Statistic_File", ST_IGNORE}, {"Warning_File", ST_IGNORE},
     {"All_File", ST_IGNORE}, {"Warning_Level", ST_IGNORE}, {"Version", ST_IGNORE},
-    {"Cyclic_Animation", ST_IGNORE}, {"Field_Render", ST_IGNORE}, {"Odd_Field", ST_IGNORE},
-    {"Subset_Start_Frame", ST_IGNORE}, {"Subset_End_Frame", ST_IGNORE},
-    {"Frame_Step", ST_IGNORE}, {"Pre_Scene_Command", ST_IGNORE},
+    {"Cyclic_Animation", ST_CYCLIC}, {"Field_Render", ST_IGNORE}, {"Odd_Field", ST_IGNORE},
+    {"Subset_Start_Frame", N_SUBSET_START}, {"Subset_End_Frame", N_SUBSET_END},
+    {"Frame_Step", N_FRAME_STEP}, {"Pre_Scene_Command", ST_IGNORE},
     {"Pre_Frame_Command", ST_IGNORE}, {"Post_Scene_Command", ST_IGNORE},
     {"Post_Frame_Command", ST_IGNORE}, {"User_Abort_Command", ST_IGNORE},
     {"Fatal_Error_Command", ST_IGNORE}, {"Pre_Scene_Return", ST_IGNORE},
@@ -598,6 +616,7 @@ int cli_apply_setting(CliOptions *o, const char *key, const char *value, const c
     }
     case ST_ALPHA: o->alpha = parse_bool(value); return 0;
     case ST_TO_FILE: o->output_to_file = parse_bool(value); return 0;
+    case ST_CYCLIC: o->cyclic = parse_bool(value); return 0;
     case ST_HEADER:
         fprintf(stderr, "prt: warning: %s'%s' (include header) is not supported, ignored\n",
                 where ? where : "", text);

@@ -44,8 +44,13 @@ typedef struct CliOptions {
     int alpha;              /* +UA */
     int quality;            /* +Q, 9 (accepted) */
     double clock;           /* +K / Clock= */
-    int initial_frame, final_frame;     /* stored only */
-    double initial_clock, final_clock;  /* stored only */
+    int clock_set;          /* +K / Clock= given: clock_on is 1 (one image) */
+    int initial_frame, final_frame;     /* +KFI / +KFF, Initial_Frame= / Final_Frame= (1) */
+    int initial_frame_set, final_frame_set; /* given: POV-Ray animates unless (0,0) or (1,1) */
+    double initial_clock, final_clock;  /* +KI / +KF, Initial_Clock= / Final_Clock= (0, 1) */
+    double subset_start, subset_end;    /* +SF / +EF, Subset_Start_Frame= ...; -1: not given */
+    int frame_step;         /* Frame_Step= (1) */
+    int cyclic;             /* +KC / Cyclic_Animation= */
     double start_row, end_row, start_col, end_col; /* as given (1-based pixels, or a fraction
                                                     * below 1); -1: not given */
     CliStrList include_dirs; /* +L, -I, Library_Path (in order, each once) */
@@ -114,6 +119,25 @@ struct Diag;
 void cli_check_scene(const struct RgScene *s, struct Diag *diag);
 /* compare.c: prt compare; self is the path of the prt program to run for prt's render. */
 int cli_run_compare(const CliOptions *o, const char *self);
+
+/* anim.c: POV-Ray's animation. The plan says which frames to render (on = 0: one image, whose
+ * clock is +K's) and how to name their files; cli_anim_eval_options fills the evaluator's
+ * clock words for one frame with POV-Ray's values and precision. */
+typedef struct CliAnim {
+    int on;                     /* an animation (Initial_Frame/Final_Frame given, not (0,0) or (1,1)) */
+    int initial_frame, final_frame;   /* after POV-Ray's clamps (+1 when cyclic) */
+    int start, end, step;       /* the frames rendered: start, start + step, ... <= end */
+    double initial_clock, final_clock, delta;
+    int digits;                 /* output names: frame numbers zero-padded to this width */
+    int final_before_initial;   /* Final_Frame < Initial_Frame was given (then clamped) */
+} CliAnim;
+struct EvOptions;
+void cli_anim_plan(const CliOptions *o, CliAnim *a);
+int cli_anim_frames(const CliAnim *a);       /* how many frames the plan renders */
+void cli_anim_eval_options(const CliOptions *o, const CliAnim *a, int frame,
+                           struct EvOptions *eo);
+char *cli_anim_output(const char *path, int frame, int digits);  /* scene.png -> scene07.png */
+void cli_anim_warn(const CliOptions *o, const CliAnim *a);       /* clamped or 1-frame ranges */
 
 /* help.c */
 void cli_print_help(FILE *out);

@@ -79,10 +79,13 @@ static char *open_scene(const CliOptions *o)
     return path;
 }
 
-static void ev_options(const CliOptions *o, EvOptions *eo)
+/* frame: the animation frame evaluated (cli/anim.c; -1: the plan's first, or the one image) */
+static void ev_options(const CliOptions *o, int frame, EvOptions *eo)
 {
+    CliAnim an;
+    cli_anim_plan(o, &an);
     memset(eo, 0, sizeof *eo);
-    eo->clock = o->clock;
+    cli_anim_eval_options(o, &an, frame < 0 ? an.start : frame, eo);
     eo->image_width = o->width;
     eo->image_height = o->height;
     eo->declares = (const char *const *)o->declares.v;
@@ -103,11 +106,11 @@ static Diag *new_diag(const CliOptions *o, SrcSet **src)
 }
 
 /* ... and the evaluator over them. */
-static Ev *new_ev(const CliOptions *o, SrcSet **src, Diag **diag)
+static Ev *new_ev(const CliOptions *o, int frame, SrcSet **src, Diag **diag)
 {
     *diag = new_diag(o, src);
     EvOptions eo;
-    ev_options(o, &eo);
+    ev_options(o, frame, &eo);
     return ev_new(*src, *diag, &eo);
 }
 
@@ -199,12 +202,22 @@ static void print_summary(const CliOptions *o, const char *scene, const char *ou
     fputs(rule, stderr);
 }
 
-static int run_render(const CliOptions *o, double t_start)
+/* One image: the scene evaluated for `frame` of the animation plan `an` (any frame when the
+ * plan is off), written to the output file (numbered as POV-Ray's when animating). */
+static int run_render(const CliOptions *o, const CliAnim *an, int frame, double t_start)
 {
     char *scene = open_scene(o);
     if (!scene)
         return 1;
     char *out = o->output_to_file ? cli_output_path(o) : NULL;
+    if (out && an->on) {
+        char *numbered = cli_anim_output(out, frame, an->digits);
+        free(out);
+        out = numbered;
+    }
+    if (an->on && !o->quiet)
+        fprintf(stderr, "prt: frame %d (%d of %d)%s%s\n", frame, (frame - an->start) / an->step + 1,
+                cli_anim_frames(an), out ? ", writing " : "", out ? out : "");
     /* OpenImageIO's ~260 libraries load on a thread while the scene is parsed and traced */
     if (out)
         img_preload();
@@ -212,7 +225,7 @@ static int run_render(const CliOptions *o, double t_start)
 
     SrcSet *src;
     Diag *diag;
-    Ev *ev = new_ev(o, &src, &diag);
+    Ev *ev = new_ev(o, frame, &src, &diag);
     int rc = 1;
     float *pix = NULL;
 
@@ -299,7 +312,16 @@ done:
 int cli_run_render(const CliOptions *o)
 {
     double t_start = now();
-    int rc = run_render(o, t_start);
+    CliAnim an;
+    cli_anim_plan(o, &an);
+    cli_anim_warn(o, &an);
+    int rc = 0;
+    /* an animation renders every frame of the subset, each parsed afresh, as POV-Ray does */
+    for (int f = an.start; rc == 0; f += an.step) {
+        rc = run_render(o, &an, f, f == an.start ? t_start : now());
+        if (!an.on || f + an.step > an.end)
+            break;
+    }
     img_preload_wait();     /* whatever the outcome, a load that was started ends before exit */
     return rc;
 }
@@ -314,7 +336,7 @@ int cli_run_dump(const CliOptions *o)
     int rc = 1;
     if (o->mode == CLI_DUMP_GRAPH) {
         EvOptions eo;
-        ev_options(o, &eo);
+        ev_options(o, -1, &eo);
         Ev *ev = ev_new(src, diag, &eo);
         if (ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {
             const RgScene *rg = ev_scene(ev);
@@ -367,7 +389,7 @@ int cli_run_trace_pixel(const CliOptions *o)
     }
     SrcSet *src;
     Diag *diag;
-    Ev *ev = new_ev(o, &src, &diag);
+    Ev *ev = new_ev(o, -1, &src, &diag);
     int rc = 1;
     RtRecorder *rec = rt_rec_new();
     if (rec && ev_run_file(ev, scene) == 0 && diag_errors(diag) == 0) {

@@ -5,6 +5,8 @@
 #include <string.h>
 
 #include "render/mesh.h"
+#include "render/sweep.h"
+#include "render/blob.h"
 
 static void vec(FILE *f, V3 v)
 {
@@ -75,6 +77,49 @@ static int object(FILE *f, const RgObject *o, const char *tex, int depth, char *
         fprintf(f, "poly { %d, <", n);
         for (int i = 0; i < cnt; i++) fprintf(f, "%s%.17g", i ? ", " : "", o->u.psurf.c[i]);
         fputc('>', f);
+        if (o->flags & RG_STURM) fputs(" sturm", f);
+        break;
+    }
+    case RG_BLOB: {             /* H36: components in element space, each with its matrix */
+        const RgBlob *b = o->u.blob.b;
+        fprintf(f, "blob { threshold %.17g", b->threshold);
+        for (int i = 0; i < b->ncomp; i++) {
+            const RgBlobComp *c = &b->comp[i];
+            if (c->cylinder)
+                fprintf(f, " cylinder { <0, 0, 0>, <0, 0, %.17g>", c->len);
+            else {
+                fputs(" sphere { ", f);
+                vec(f, c->o);
+            }
+            fprintf(f, ", %.17g, strength %.17g", c->radius, c->strength);
+            matrix(f, c->xf);
+            fputs(" }", f);
+        }
+        if (o->flags & RG_STURM) fputs(" sturm", f);
+        break;
+    }
+    case RG_SUPERELLIPSOID:     /* H37 */
+        fprintf(f, "superellipsoid { <%.17g, %.17g>", o->u.superellipsoid.e, o->u.superellipsoid.n);
+        break;
+    case RG_PRISM: {            /* H34 */
+        static const char *const spl[] = {"linear", "quadratic", "cubic", "bezier"};
+        const RgSweep *s = o->u.sweep.s;
+        fprintf(f, "prism { %s_spline %s_sweep %.17g, %.17g, %d", spl[s->spline & 3],
+                s->sweep == RG_SWEEP_CONIC ? "conic" : "linear", s->h1, s->h2, s->npts);
+        for (int i = 0; i < s->npts; i++)
+            fprintf(f, ", <%.17g, %.17g>", s->pts[2 * i], s->pts[2 * i + 1]);
+        if (o->flags & RG_OPEN) fputs(" open", f);
+        if (o->flags & RG_STURM) fputs(" sturm", f);
+        break;
+    }
+    case RG_LATHE: case RG_SOR: {   /* H35: the points as given (sor: open right after them) */
+        static const char *const spl[] = {"linear", "quadratic", "cubic", "bezier"};
+        const RgSweep *s = o->u.sweep.s;
+        if (o->kind == RG_LATHE) fprintf(f, "lathe { %s_spline %d", spl[s->spline & 3], s->npts);
+        else fprintf(f, "sor { %d", s->npts);
+        for (int i = 0; i < s->npts; i++)
+            fprintf(f, ", <%.17g, %.17g>", s->pts[2 * i], s->pts[2 * i + 1]);
+        if (o->kind == RG_SOR && (o->flags & RG_OPEN)) fputs(" open", f);
         if (o->flags & RG_STURM) fputs(" sturm", f);
         break;
     }

@@ -180,10 +180,11 @@ static int sig_run(SigRun *r, const CliOptions *o)
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
             RtRay ray;
-            rt_camera_ray(&rg->camera, w, h, x + 0.5, y + 0.5, &ray);
+            /* no camera ray (outside the fisheye circle): counted as background */
+            int has_ray = rt_camera_ray(&rg->camera, w, h, x + 0.5, y + 0.5, &ray);
             RtHit hit;
             int id = 0;
-            if (rt_intersect(acc, &ray, TOL_MIN_ISECT, HUGE_VAL, RT_RAY_CAMERA, &hit)) {
+            if (has_ray && rt_intersect(acc, &ray, TOL_MIN_ISECT, HUGE_VAL, RT_RAY_CAMERA, &hit)) {
                 int top = map_find(&maps, hit.obj);
                 if (top >= 0) id = top + 1;
                 else { r->unmapped++; id = rg->nobjects + 1; }

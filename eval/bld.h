@@ -45,12 +45,17 @@ typedef struct BldMaterial {
 } BldMaterial;
 
 /* Camera as POV-Ray 3.7 keeps it while parsing (see bld_scene.c for the rules). */
-enum { BLD_CAM_PERSPECTIVE, BLD_CAM_ORTHOGRAPHIC };
+enum { BLD_CAM_PERSPECTIVE, BLD_CAM_ORTHOGRAPHIC,
+       /* added 2026-12-20 (camera types), the order of RgCameraKind */
+       BLD_CAM_FISHEYE, BLD_CAM_ULTRA_WIDE_ANGLE, BLD_CAM_OMNIMAX, BLD_CAM_PANORAMIC,
+       BLD_CAM_CYLINDER, BLD_CAM_SPHERICAL };
 typedef struct BldCamera {
     int type;
     V3 location, direction, up, right, sky, look_at;
     double angle;
     const RgNormal *normal;     /* added by H20: camera normal {}, or NULL */
+    double h_angle, v_angle;    /* added 2026-12-20: spherical angle H V (360, 180) */
+    int cyl_type;               /* added 2026-12-20: cylinder 1..4 */
 } BldCamera;
 
 enum {
@@ -84,6 +89,21 @@ void bld_place_light(Ev *ev, const RgLight *l);
 int bld_is_mesh_kw(int kw);
 /* Reads the shape's own items from c (the caller then reads the object modifiers). */
 RgObject *bld_mesh_shape(Ev *ev, const Ast *block, EvCursor *c);
+
+/* ---- bld_blob.c (added 2026-12-20, H36): blob { }; the caller reads the modifiers ---- */
+RgObject *bld_blob_shape(Ev *ev, const Ast *block, EvCursor *c);
+
+/* ---- bld_super.c (H37): superellipsoid { <E, N> }; reads the shape's own items from c ---- */
+RgObject *bld_superellipsoid(Ev *ev, const Ast *block, EvCursor *c);
+/* ---- bld_tiles.c (H37): texture { tiles { TEXTURE tile2 TEXTURE } } makes t a checker map ---- */
+void bld_tiles(Ev *ev, const Ast *block, RgTexture *t);
+
+/* ---- bld_prism.c (H34): prism { }; the caller reads the modifiers (sturm among them) ---- */
+RgObject *bld_prism_shape(Ev *ev, const Ast *block, EvCursor *c);
+
+/* ---- bld_lathe.c (H35): lathe { } and sor { } (sor's open/sturm too); the caller reads the
+ * modifiers ---- */
+RgObject *bld_lathe_shape(Ev *ev, const Ast *block, EvCursor *c);
 
 /* ---- bld_material.c ---- */
 RgFinish *bld_new_finish(Ev *ev, const RgFinish *base);   /* NULL base: POV defaults */
@@ -144,6 +164,10 @@ RgNormal *bld_xf_normal(Ev *ev, const RgNormal *n, const Xform *t);      /* copi
 void bld_camera(Ev *ev, const Ast *block, BldCamera *cam);
 RgLight *bld_light(Ev *ev, const Ast *block);
 void bld_resolve_camera(const BldCamera *in, RgCamera *out);
+
+/* ---- bld_fog.c (added 2026-12-20, H31) ---- */
+void bld_fog(Ev *ev, const Ast *block);     /* fog {} at top level: appended to scene->fogs */
+void bld_fog_finish(Ev *ev);                /* end of parsing: which objects stop fog */
 
 /* ---- helpers (bld_scene.c) ---- */
 void *bld_alloc(Ev *ev, size_t n);

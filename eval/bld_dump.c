@@ -1,6 +1,8 @@
 /* bld_dump.c — stable text dump of a render graph (RgScene) for --dump-graph and the tests. */
 /* Format (one entity per line, two-space indentation for what belongs to the line above):
- *   camera KIND location V direction V right V up V      (the resolved RgCamera)
+ *   camera KIND location V direction V right V up V      (the resolved RgCamera; KIND other
+ *          than perspective/orthographic adds `angle F`, spherical `v_angle F`, and
+ *          cylinder is `cylinder N`)
  *   globals max_trace_level N adc_bailout F ambient_light RGB [assumed_gamma F] ...
  *   background RGBFT [(default)]
  *   light KIND POS color RGB [point_at V radius F falloff F tightness F] [flags]
@@ -16,6 +18,8 @@
 #include "eval/eval.h"
 #include "eval/bld.h"
 #include "render/pattern.h"
+#include "render/sweep.h"
+#include "render/blob.h"
 
 static void num(FILE *o, double d)
 {
@@ -231,6 +235,53 @@ static void object(FILE *o, const RgObject *ob, int depth)
         fputs(" ]", o);
         break;
     }
+    case RG_BLOB: {             /* H36: the components as read (element space, xf to blob space) */
+        const RgBlob *b = ob->u.blob.b;
+        put_num(o, " threshold ", b->threshold);
+        fputs(" [", o);
+        for (int i = 0; i < b->ncomp; i++) {
+            const RgBlobComp *c = &b->comp[i];
+            fprintf(o, "%s %s", i ? ";" : "", c->cylinder ? "cylinder" : "sphere");
+            if (c->cylinder) put_num(o, " len ", c->len);
+            else put_vec(o, " ", c->o);
+            put_num(o, " radius ", c->radius);
+            put_num(o, " strength ", c->strength);
+            xform(o, c->xf);
+        }
+        fputs(" ]", o);
+        break;
+    }
+    case RG_SUPERELLIPSOID:     /* H37 */
+        put_num(o, " e ", ob->u.superellipsoid.e);
+        put_num(o, " n ", ob->u.superellipsoid.n);
+        break;
+    case RG_PRISM: {            /* H34: the points as used (a linear outline closed) */
+        static const char *const spl[] = {"linear", "quadratic", "cubic", "bezier"};
+        const RgSweep *s = ob->u.sweep.s;
+        fprintf(o, " %s_spline %s_sweep", spl[s->spline & 3],
+                s->sweep == RG_SWEEP_CONIC ? "conic" : "linear");
+        put_num(o, " h1 ", s->h1);
+        put_num(o, " h2 ", s->h2);
+        fprintf(o, " segments %d%s [", s->nseg, s->degenerate ? " degenerate" : "");
+        for (int i = 0; i < s->npts; i++) {
+            fputs(" <", o); num(o, s->pts[2 * i]); fputc(',', o); num(o, s->pts[2 * i + 1]);
+            fputc('>', o);
+        }
+        fputs(" ]", o);
+        break;
+    }
+    case RG_LATHE: case RG_SOR: {   /* H35: the points as given, the segment count */
+        static const char *const spl[] = {"linear", "quadratic", "cubic", "bezier"};
+        const RgSweep *s = ob->u.sweep.s;
+        if (ob->kind == RG_LATHE) fprintf(o, " %s_spline", spl[s->spline & 3]);
+        fprintf(o, " segments %d [", s->nseg);
+        for (int i = 0; i < s->npts; i++) {
+            fputs(" <", o); num(o, s->pts[2 * i]); fputc(',', o); num(o, s->pts[2 * i + 1]);
+            fputc('>', o);
+        }
+        fputs(" ]", o);
+        break;
+    }
     case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE:
         fprintf(o, " (%d)", ob->nkids);
         break;
@@ -288,11 +339,21 @@ static void light(FILE *o, const RgLight *l)
 void bld_dump_scene(FILE *o, const RgScene *s)
 {
     const RgCamera *c = &s->camera;
-    fprintf(o, "camera %s location ", c->kind == RG_CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+    static const char *const kinds[] = {
+        [RG_CAM_PERSPECTIVE] = "perspective", [RG_CAM_ORTHOGRAPHIC] = "orthographic",
+        [RG_CAM_FISHEYE] = "fisheye", [RG_CAM_ULTRA_WIDE_ANGLE] = "ultra_wide_angle",
+        [RG_CAM_OMNIMAX] = "omnimax", [RG_CAM_PANORAMIC] = "panoramic",
+        [RG_CAM_CYLINDER] = "cylinder", [RG_CAM_SPHERICAL] = "spherical"};
+    fprintf(o, "camera %s", kinds[c->kind]);
+    if (c->kind == RG_CAM_CYLINDER) fprintf(o, " %d", c->cyl_type);
+    fputs(" location ", o);
     vec(o, c->location);
     put_vec(o, " direction ", c->direction);
     put_vec(o, " right ", c->right);
     put_vec(o, " up ", c->up);
+    if (c->kind != RG_CAM_PERSPECTIVE && c->kind != RG_CAM_ORTHOGRAPHIC)
+        put_num(o, " angle ", c->angle);
+    if (c->kind == RG_CAM_SPHERICAL) put_num(o, " v_angle ", c->v_angle);
     fputc('\n', o);
     const RgGlobals *g = &s->globals;
     fprintf(o, "globals max_trace_level %d adc_bailout ", g->max_trace_level);

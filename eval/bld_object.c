@@ -24,10 +24,10 @@ static int is_unsupported_shape_kw(int kw)
 {
     if (is_mesh_kw(kw)) return 0;
     switch (kw) {
-    case K_bicubic_patch: case K_blob: case K_height_field: case K_isosurface:
-    case K_julia_fractal: case K_lathe: case K_parametric:
-    case K_polynomial: case K_prism: case K_sor:
-    case K_sphere_sweep: case K_superellipsoid: case K_text: case K_ovus:
+    case K_bicubic_patch: case K_height_field: case K_isosurface:
+    case K_julia_fractal: case K_parametric:
+    case K_polynomial:
+    case K_sphere_sweep: case K_text: case K_ovus:
     case K_mesh: case K_mesh2: case K_triangle: case K_smooth_triangle: case K_polygon:
         return 1;
     default:
@@ -42,6 +42,10 @@ int bld_is_object_kw(int kw)
     case K_quadric: case K_torus: case K_union: case K_merge: case K_intersection:
     case K_difference: case K_object: case K_light_source:
     case K_quartic: case K_cubic: case K_poly:
+    case K_superellipsoid:          /* eval/bld_super.c (H37) */
+    case K_blob:                    /* eval/bld_blob.c (H36) */
+    case K_prism:                   /* eval/bld_prism.c (H34) */
+    case K_lathe: case K_sor:       /* eval/bld_lathe.c (H35) */
         return 1;
     default:
         return is_mesh_kw(kw) || is_unsupported_shape_kw(kw);
@@ -390,7 +394,8 @@ static int object_modifier(Ev *ev, EvCursor *c, const Ast *it, RgObject *o)
         int on = flag_bool(ev, c);
         /* of prt's shapes only the torus solves its equation with Sturm sequences; POV-Ray
          * stops with "Keyword 'sturm' cannot be used with this object." elsewhere */
-        if (on && o->kind != RG_TORUS && o->kind != RG_POLY_SURF)
+        if (on && o->kind != RG_TORUS && o->kind != RG_POLY_SURF && o->kind != RG_BLOB
+            && o->kind != RG_PRISM && o->kind != RG_LATHE && o->kind != RG_SOR)
             ev_warning(ev, it->span, "sturm has no effect on a %s: only torus uses it "
                        "(POV-Ray rejects it here)", rg_kind_name(o->kind));
         set_flag(o, RG_STURM, on);
@@ -569,6 +574,18 @@ static RgObject *shape(Ev *ev, const Ast *block, EvCursor *c)
         break;
     case K_quartic: case K_cubic: case K_poly:
         o = poly_surface(ev, block, c);
+        break;
+    case K_superellipsoid:
+        o = bld_superellipsoid(ev, block, c);     /* eval/bld_super.c (H37) */
+        break;
+    case K_blob:
+        o = bld_blob_shape(ev, block, c);         /* eval/bld_blob.c (H36) */
+        break;
+    case K_prism:
+        o = bld_prism_shape(ev, block, c);        /* eval/bld_prism.c (H34) */
+        break;
+    case K_lathe: case K_sor:
+        o = bld_lathe_shape(ev, block, c);        /* eval/bld_lathe.c (H35) */
         break;
     default:
         ev_error(ev, block->span, "'%s' is not supported yet", kw_name(block->op));

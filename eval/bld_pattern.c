@@ -1079,6 +1079,11 @@ int bld_texture_pattern_item(Ev *ev, EvCursor *c, const Ast *it, RgTexture *t, i
         *owned = 0;
         return 1;
     }
+    if (it->kind == A_BLOCK && it->op == K_tiles) {             /* eval/bld_tiles.c (H37) */
+        bld_tiles(ev, it, t);
+        *owned = 1;
+        return 1;
+    }
     if (it->kind == A_KW && it->op == K_uv_mapping) {           /* the rest of the body, uv mapped */
         bld_texture_pattern_done(ev, t, *owned, it->span);
         RgTexture *inner = bld_texture_body(ev, c);

@@ -54,6 +54,9 @@ static void camera_defaults(BldCamera *c)
     c->look_at = v3(0, 0, 1);
     c->angle = 90;
     c->normal = NULL;
+    c->h_angle = 360;   /* spherical: POV-Ray's defaults */
+    c->v_angle = 180;
+    c->cyl_type = 1;
 }
 
 static void camera_transform(BldCamera *c, const Xform *t)
@@ -105,9 +108,10 @@ static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at);
 
 /* The next camera item: a transform (*is_xf set, *step filled) or a keyword; normal blocks
  * are read into cam->normal (POV-Ray perturbs each primary ray's direction with it, the
- * pattern evaluated at the ray's image-plane point <x, y, 0>, x and y in [-0.5, 0.5]);
- * anything else is an error. NULL at the end of the block. */
-static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf, BldCamera *cam)
+ * pattern evaluated at the ray's image-plane point <x, y, 0>, x and y in [-0.5, 0.5]) and
+ * set *had_normal; anything else is an error. NULL at the end of the block. */
+static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf, BldCamera *cam,
+                                   int *had_normal)
 {
     const Ast *it;
     while ((it = ev_next(ev, c))) {
@@ -115,8 +119,11 @@ static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf,
             return it;
         if (it->kind == A_BLOCK && it->op == K_normal) {
             cam->normal = bld_normal(ev, it, cam->normal);
+            *had_normal = 1;
             continue;
         }
+        if (it->op == K_mesh_camera)
+            ev_error(ev, it->span, "'mesh_camera' camera is not supported yet");
         if (it->kind != A_KW) bld_unexpected(ev, it, "camera");
         return it;
     }
@@ -124,15 +131,36 @@ static const Ast *next_camera_item(Ev *ev, EvCursor *c, Xform *step, int *is_xf,
 }
 
 /* The camera keywords both item orders treat alike (the type, location, direction, sky and
- * the unsupported ones); 1 when `it` was one of them. */
+ * the unsupported ones); 1 when `it` was one of them. `cylinder N` takes N truncated to an
+ * integer; POV-Ray rejects other than 1..4 (#version < 3.5: ignores it, the type unchanged,
+ * and has no spherical camera). */
 static int camera_common_item(Ev *ev, EvCursor *c, const Ast *it, BldCamera *cam)
 {
+    int legacy = ev->scene->globals.version < 3.5;
     switch (it->op) {
     case K_perspective: cam->type = BLD_CAM_PERSPECTIVE; return 1;
     case K_orthographic: cam->type = BLD_CAM_ORTHOGRAPHIC; return 1;
-    case K_fisheye: case K_ultra_wide_angle: case K_omnimax: case K_panoramic:
-    case K_spherical: case K_cylinder: case K_mesh_camera:
-        ev_error(ev, it->span, "'%s' camera is not supported yet", kw_name(it->op));
+    case K_fisheye: cam->type = BLD_CAM_FISHEYE; return 1;
+    case K_ultra_wide_angle: cam->type = BLD_CAM_ULTRA_WIDE_ANGLE; return 1;
+    case K_omnimax: cam->type = BLD_CAM_OMNIMAX; return 1;
+    case K_panoramic: cam->type = BLD_CAM_PANORAMIC; return 1;
+    case K_spherical:
+        if (legacy)
+            ev_error(ev, it->span, "the spherical camera needs #version 3.5 or later");
+        cam->type = BLD_CAM_SPHERICAL;
+        return 1;
+    case K_cylinder: {
+        double n = ev_next_float(ev, c);
+        if (!(n >= 1 && n < 5)) {
+            if (!legacy) ev_error(ev, c->last, "cylinder camera type must be 1, 2, 3 or 4");
+            ev_warning(ev, c->last, "cylinder camera type %g is not 1 to 4: the camera type "
+                       "is unchanged", n);
+            return 1;
+        }
+        cam->type = BLD_CAM_CYLINDER;
+        cam->cyl_type = (int)n;
+        return 1;
+    }
     case K_location: cam->location = ev_next_vector(ev, c); return 1;
     case K_direction: cam->direction = ev_next_vector(ev, c); return 1;
     case K_sky: cam->sky = ev_next_vector(ev, c); return 1;
@@ -160,7 +188,8 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
     const Ast *it;
     Xform step;
     int is_xf;
-    while ((it = next_camera_item(ev, c, &step, &is_xf, cam))) {
+    int had_normal = 0;
+    while ((it = next_camera_item(ev, c, &step, &is_xf, cam, &had_normal))) {
         if (is_xf) {
             camera_transform(cam, &step);
             continue;
@@ -194,8 +223,10 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
     perpendicular_check(ev, cam, block->span);
 }
 
-/* camera { [CAMERA_IDENT TRANSFORMS...] | [perspective|orthographic] CAMERA_ITEMS... }
+/* camera { [CAMERA_IDENT TRANSFORMS...] | [CAMERA_TYPE...] CAMERA_ITEMS... }
  *
+ * CAMERA_TYPE: perspective, orthographic, fisheye, ultra_wide_angle, omnimax, panoramic,
+ * cylinder N, spherical; with #version >= 3.5 only before the other items (POV-Ray's parse error).
  * POV-Ray 3.7 (#version >= 3.5) applies the items in a fixed order whatever their order in the
  * block (the last value of each item wins):
  *   1. right, up, direction, sky, location take their values (else the defaults: a camera
@@ -203,6 +234,7 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
  *      sky y, look_at z; a later camera block replaces an earlier one);
  *   2. angle A (perspective/orthographic, 0 < A < 180):
  *        direction = normalize(direction) * (0.5 * |right| / tan(A/2));
+ *      (the other types keep A as given, any A >= 0; spherical: angle H [V], see K_angle);
  *   3. look_at P:
  *        handedness = sign of (up x direction) . right  (> 0: left-handed, the default)
  *        direction = normalize(P - location) * |direction|
@@ -247,11 +279,22 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
     Span angle_at = block->span, look_at_span = block->span;
     V3 look_at = cam->look_at;
     const Ast *it;
-    int is_xf;
-    while ((it = next_camera_item(ev, &c, &step, &is_xf, cam))) {
+    int is_xf, had_item = 0;
+    while ((it = next_camera_item(ev, &c, &step, &is_xf, cam, &had_item))) {
         if (is_xf) {
             xf_compose(&acc, &acc, &step);
+            had_item = 1;
             continue;
+        }
+        switch (it->op) {
+        case K_perspective: case K_orthographic: case K_fisheye: case K_ultra_wide_angle:
+        case K_omnimax: case K_panoramic: case K_spherical: case K_cylinder:
+            /* POV-Ray reads the type (or several in a row) first, then that type's items */
+            if (had_item)
+                ev_error(ev, it->span, "the camera type ('%s') must come before the other "
+                         "camera items", kw_name(it->op));
+            break;
+        default: had_item = 1; break;
         }
         if (camera_common_item(ev, &c, it, cam))
             continue;
@@ -265,6 +308,16 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
             break;
         case K_angle:
             angle_at = it->span;
+            if (cam->type == BLD_CAM_SPHERICAL) {
+                /* angle H [V]: V defaults to H/2; the angle of the other types is kept */
+                cam->h_angle = ev_next_float(ev, &c);
+                if (cam->h_angle < 0)
+                    ev_error(ev, c.last, "camera horizontal angle must not be negative");
+                cam->v_angle = bld_opt_float(ev, &c, cam->h_angle * 0.5);
+                if (cam->v_angle < 0)
+                    ev_error(ev, c.last, "camera vertical angle must not be negative");
+                break;
+            }
             if (cam->type == BLD_CAM_ORTHOGRAPHIC) angle = bld_opt_float(ev, &c, 0);
             else angle = ev_next_float(ev, &c);
             if (angle < 0) ev_error(ev, angle_at, "camera angle must not be negative");
@@ -273,14 +326,15 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
         default: bld_unexpected(ev, it, "camera");
         }
     }
-    if (had_angle) {
+    if (had_angle && (cam->type == BLD_CAM_PERSPECTIVE || cam->type == BLD_CAM_ORTHOGRAPHIC)) {
+        /* the other types take the angle as it is (fisheye 360 etc.) */
         if (angle >= 180) ev_error(ev, angle_at, "camera angle must be smaller than 180 degrees");
         if (angle > 0) {
             double dl = 0.5 * v3_len(cam->right) / tan(angle * (3.14159265358979323846 / 360.0));
             cam->direction = v3_scale(v3_norm(cam->direction), dl);
         }
-        cam->angle = angle;
     }
+    if (had_angle) cam->angle = angle;
     if (had_look_at) apply_look_at(ev, cam, look_at, look_at_span, 1);
     if (cam->type == BLD_CAM_ORTHOGRAPHIC && ((!had_up && !had_right) || had_angle))
         ortho_resize(cam);
@@ -299,7 +353,16 @@ static void perpendicular_check(Ev *ev, const BldCamera *cam, Span at)
 
 void bld_resolve_camera(const BldCamera *in, RgCamera *out)
 {
-    out->kind = in->type == BLD_CAM_ORTHOGRAPHIC ? RG_CAM_ORTHOGRAPHIC : RG_CAM_PERSPECTIVE;
+    static const RgCameraKind kinds[] = {
+        [BLD_CAM_PERSPECTIVE] = RG_CAM_PERSPECTIVE, [BLD_CAM_ORTHOGRAPHIC] = RG_CAM_ORTHOGRAPHIC,
+        [BLD_CAM_FISHEYE] = RG_CAM_FISHEYE, [BLD_CAM_ULTRA_WIDE_ANGLE] = RG_CAM_ULTRA_WIDE_ANGLE,
+        [BLD_CAM_OMNIMAX] = RG_CAM_OMNIMAX, [BLD_CAM_PANORAMIC] = RG_CAM_PANORAMIC,
+        [BLD_CAM_CYLINDER] = RG_CAM_CYLINDER, [BLD_CAM_SPHERICAL] = RG_CAM_SPHERICAL};
+    out->kind = kinds[in->type];
+    /* spherical: horizontal and vertical angle; the others: the angle (cylinder type) */
+    out->angle = in->type == BLD_CAM_SPHERICAL ? in->h_angle : in->angle;
+    out->v_angle = in->v_angle;
+    out->cyl_type = in->cyl_type;
     out->normal = in->normal;
     out->location = in->location;
     out->direction = in->direction;
@@ -337,6 +400,18 @@ static RgObject *looks_like(Ev *ev, const Ast *block, V3 pos)
     return o;
 }
 
+/* One size of an area_light grid: POV-Ray truncates it to a whole number, which must be at
+ * least 1 (prt also caps it, so that a grid stays allocatable). */
+static int area_size(Ev *ev, EvCursor *c, Span at)
+{
+    double v = ev_next_float(ev, c);
+    if (!(v >= 1.0))
+        ev_error(ev, at, "area_light size must be greater than zero");
+    if (v >= 4097.0)
+        ev_error(ev, at, "area_light size %g is too large (at most 4096)", v);
+    return (int)v;
+}
+
 /* light_source { <Location>, COLOR [spotlight | parallel | shadowless] [point_at V]
  *   [radius F] [falloff F] [tightness F] [fade_distance F] [fade_power F]
  *   [media_interaction B] [media_attenuation B] [area_light ...] [looks_like {}] TRANSFORMS }
@@ -359,9 +434,11 @@ RgLight *bld_light(Ev *ev, const Ast *block)
         RgColor col = bld_next_color(ev, &c);
         l->color = (RgColor){col.r, col.g, col.b, 0, 0};
         l->media_interaction = 1;
+        l->adaptive = -1;       /* not given: POV-Ray samples every grid point */
     }
     l->span = block->span;
     int parallel = l->kind == RG_LIGHT_PARALLEL, spot = l->kind == RG_LIGHT_SPOT;
+    Span circular_at = {0};
     const Ast *it;
     Xform xf;
     while ((it = ev_next(ev, &c))) {
@@ -417,19 +494,33 @@ RgLight *bld_light(Ev *ev, const Ast *block)
         case K_fade_power: l->fade_power = ev_next_float(ev, &c); break;
         case K_media_interaction: l->media_interaction = bld_opt_float(ev, &c, 1) != 0; break;
         case K_media_attenuation: l->media_attenuation = bld_opt_float(ev, &c, 1) != 0; break;
-        case K_area_light:
-            (void)ev_next_vector(ev, &c);
-            (void)ev_next_vector(ev, &c);
-            (void)ev_next_float(ev, &c);
-            (void)ev_next_float(ev, &c);
-            bld_warn_once(ev, BLD_WARN_AREA, it->span, "area_light is rendered as a point light for now");
+        case K_area_light:      /* area_light AXIS1, AXIS2, SIZE1, SIZE2 (render/area_light.c) */
+            l->area_axis1 = ev_next_vector(ev, &c);
+            l->area_axis2 = ev_next_vector(ev, &c);
+            l->area_size1 = area_size(ev, &c, it->span);
+            l->area_size2 = area_size(ev, &c, it->span);
             break;
-        case K_adaptive: (void)ev_next_float(ev, &c); break;
-        case K_jitter: case K_circular: case K_orient: break;
-        case K_area_illumination: (void)bld_opt_float(ev, &c, 1); break;
+        case K_adaptive: {      /* any level <= 0 subdivides only where the corners differ */
+            double v = ev_next_float(ev, &c);
+            l->adaptive = v >= 1 ? (int)d_min(v, 1000) : 0;
+            break;
+        }
+        case K_jitter: l->jitter = 1; break;
+        case K_circular: case K_orient: case K_area_illumination:
+            /* as in POV-Ray: the flag is kept (an area_light may follow), with a warning when
+             * no area_light came before it */
+            if (it->op == K_circular) { l->circular = 1; circular_at = it->span; }
+            else if (it->op == K_orient) l->orient = 1;
+            else l->area_illumination = bld_opt_float(ev, &c, 1) > 0;
+            if (l->area_size1 == 0)
+                ev_warning(ev, it->span, "'%s' only affects an area_light", kw_name(it->op));
+            break;
         default: bld_unexpected(ev, it, "light_source");
         }
     }
+    if (l->circular && (l->area_size1 <= 1 || l->area_size2 <= 1))
+        ev_error(ev, circular_at.end > circular_at.beg ? circular_at : block->span,
+                 "a circular area_light needs more than 1 point on each axis");
     return l;
 }
 
@@ -568,7 +659,8 @@ void bld_toplevel(Ev *ev, const Ast *block)
         bld_default(ev, block);
         return;
     case K_background: background(ev, block); return;
-    case K_fog: case K_rainbow: case K_media:
+    case K_fog: bld_fog(ev, block); return;            /* eval/bld_fog.c */
+    case K_rainbow: case K_media:
         ev_error(ev, block->span, "%s is not supported yet", kw_name(block->op));
     default: break;
     }
@@ -620,4 +712,5 @@ void bld_block_value(Ev *ev, const Ast *block, Value *out)
 void bld_finish(Ev *ev)
 {
     bld_resolve_camera(&ev->bld->cam, &ev->scene->camera);
+    bld_fog_finish(ev);     /* eval/bld_fog.c */
 }

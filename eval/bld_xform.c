@@ -139,6 +139,8 @@ void bld_xf_light(Ev *ev, RgLight *l, const Xform *t)
 {
     l->pos = xf_point(t, l->pos);
     l->point_at = xf_point(t, l->point_at);
+    l->area_axis1 = xf_dir(t, l->area_axis1);   /* added 2026-12-20 (H33): area_light axes */
+    l->area_axis2 = xf_dir(t, l->area_axis2);
     RgObject *ll = ((BldLight *)l)->looks_like;
     if (ll) bld_xf_object(ev, ll, t);
 }

@@ -38,13 +38,13 @@ int ev_const_value(Ev *ev, int kw, Value *out)
     case K_true: case K_yes: case K_on: f = 1; break;
     case K_false: case K_no: case K_off: f = 0; break;
     case K_clock: f = ev->opt.clock; break;
-    case K_clock_delta: f = 0; break;
-    case K_clock_on: f = 0; break;
-    case K_initial_clock: f = 0; break;
-    case K_final_clock: f = 0; break;
-    case K_initial_frame: f = 0; break;
-    case K_final_frame: f = 0; break;
-    case K_frame_number: f = 0; break;
+    case K_clock_delta: f = ev->opt.clock_delta; break;   /* the animation words: the CLI */
+    case K_clock_on: f = ev->opt.clock_on; break;         /* fills them (cli/anim.c) */
+    case K_initial_clock: f = ev->opt.initial_clock; break;
+    case K_final_clock: f = ev->opt.final_clock; break;
+    case K_initial_frame: f = ev->opt.initial_frame; break;
+    case K_final_frame: f = ev->opt.final_frame; break;
+    case K_frame_number: f = ev->opt.frame_number; break;
     case K_image_width: f = ev->opt.image_width; break;
     case K_image_height: f = ev->opt.image_height; break;
     case K_version: f = ev->scene->globals.version; break;
@@ -130,10 +130,89 @@ static void arith(Ev *ev, const Ast *e, int op, const Value *a, const Value *b, 
     }
 }
 
-static double fl(Ev *ev, const Ast *at, const Value *v)
+/* ---- comparisons and logic ---------------------------------------------------------- */
+
+static const char *op_name(int op)
 {
-    if (v->kind == V_FLOAT) return v->u.f;
-    ev_error(ev, at->span, "expected a float, not %s", ev_value_desc(v));
+    switch (op) {
+    case '<': return "'<'";
+    case '>': return "'>'";
+    case AST_LE: return "'<='";
+    case AST_GE: return "'>='";
+    case AST_EQ: return "'='";
+    case AST_NE: return "'!='";
+    case '&': return "'&'";
+    default: return "'|'";
+    }
+}
+
+/* One relational or logical operator on two numbers, as POV-Ray: `=`, `!=`, `<=` and `>=`
+ * treat values within 1e-10 as equal, `<` and `>` are exact. */
+static double rel1(int op, double x, double y)
+{
+    int eq = fabs(x - y) <= EV_EPSILON;
+    switch (op) {
+    case '<': return x < y;
+    case '>': return x > y;
+    case AST_LE: return x <= y || eq;
+    case AST_GE: return x >= y || eq;
+    case AST_EQ: return eq;
+    case AST_NE: return !eq;
+    case '&': return fabs(x) > EV_EPSILON && fabs(y) > EV_EPSILON;
+    default: return fabs(x) > EV_EPSILON || fabs(y) > EV_EPSILON;
+    }
+}
+
+/* Comparisons and & | on numbers: floats give 0 or 1; vectors and colours are compared
+ * component by component with arithmetic's promotion (POV-Ray: (2 < <1,2,3>) is <0,0,1>). */
+static void componentwise(Ev *ev, const Ast *e, const Value *a, const Value *b, Value *out)
+{
+    (void)ev;
+    if (a->kind == V_FLOAT && b->kind == V_FLOAT) {
+        ev_set_float(out, rel1(e->op, a->u.f, b->u.f));
+        return;
+    }
+    int n;
+    VKind k;
+    if (a->kind == V_COLOR || b->kind == V_COLOR) { k = V_COLOR; n = 5; }
+    else {
+        k = V_VECTOR;
+        int na = a->kind == V_VECTOR ? a->n : 0, nb = b->kind == V_VECTOR ? b->n : 0;
+        n = na > nb ? na : nb;
+    }
+    double x[5], y[5];
+    widen(a, n, x);
+    widen(b, n, y);
+    out->kind = k;
+    out->n = n;
+    for (int i = 0; i < 5; i++) out->u.v[i] = i < n ? rel1(e->op, x[i], y[i]) : 0;
+}
+
+/* POV-Ray 3.7 compares two strings with = != < <= > >= (byte order, as strcmp; 0 or 1); a
+ * string is compared only with a string. */
+static void str_compare(Ev *ev, const Ast *e, const Value *a, const Value *b, Value *out)
+{
+    const char *op = op_name(e->op);
+    if (a->kind != V_STRING)
+        ev_error(ev, e->kids[1]->span, "%s compares a number only with a number, not %s", op,
+                 ev_value_desc(b));
+    if (b->kind != V_STRING)
+        ev_error(ev, e->kids[1]->span, "%s compares a string only with a string, not %s", op,
+                 ev_value_desc(b));
+    const EvString *x = a->u.s, *y = b->u.s;
+    uint32_t m = x->len < y->len ? x->len : y->len;
+    int c = memcmp(x->s, y->s, m);
+    if (c == 0) c = x->len < y->len ? -1 : x->len > y->len ? 1 : 0;
+    int r;
+    switch (e->op) {
+    case '<': r = c < 0; break;
+    case '>': r = c > 0; break;
+    case AST_LE: r = c <= 0; break;
+    case AST_GE: r = c >= 0; break;
+    case AST_EQ: r = c == 0; break;
+    default: r = c != 0; break;
+    }
+    ev_set_float(out, r);
 }
 
 /* ---- dot access -------------------------------------------------------------------- */
@@ -388,7 +467,10 @@ void ev_eval(Ev *ev, const Ast *e, Value *out)
     case A_UNARY:
         ev_eval(ev, e->kids[0], &a);
         if (e->op == '!') {
-            ev_set_float(out, fabs(fl(ev, e->kids[0], &a)) <= EV_EPSILON ? 1.0 : 0.0);
+            need_num(ev, e->kids[0], &a, "'!'");
+            *out = a;      /* POV-Ray: component-wise on vectors and colours */
+            if (a.kind == V_FLOAT) out->u.f = fabs(a.u.f) <= EV_EPSILON ? 1.0 : 0.0;
+            else for (int i = 0; i < 5; i++) out->u.v[i] = fabs(a.u.v[i]) <= EV_EPSILON ? 1.0 : 0.0;
             return;
         }
         need_num(ev, e, &a, e->op == '-' ? "unary '-'" : "unary '+'");
@@ -401,11 +483,12 @@ void ev_eval(Ev *ev, const Ast *e, Value *out)
     case A_BINARY:
         ev_eval(ev, e->kids[0], &a);
         if (e->op == '&' || e->op == '|') {
-            int x = fabs(fl(ev, e->kids[0], &a)) > EV_EPSILON;
-            if (e->op == '&' && !x) { ev_set_float(out, 0); return; }
-            if (e->op == '|' && x) { ev_set_float(out, 1); return; }
+            /* POV-Ray evaluates both operands (no short-circuit): macro calls on the right
+             * run and its errors are reported even when the left decides the result. */
+            need_num(ev, e->kids[0], &a, e->op == '&' ? "'&'" : "'|'");
             ev_eval(ev, e->kids[1], &b);
-            ev_set_float(out, fabs(fl(ev, e->kids[1], &b)) > EV_EPSILON ? 1.0 : 0.0);
+            need_num(ev, e->kids[1], &b, e->op == '&' ? "'&'" : "'|'");
+            componentwise(ev, e, &a, &b, out);
             return;
         }
         ev_eval(ev, e->kids[1], &b);
@@ -413,19 +496,10 @@ void ev_eval(Ev *ev, const Ast *e, Value *out)
         case '+': case '-': case '*': case '/': arith(ev, e, e->op, &a, &b, out); return;
         default: break;
         }
-        {
-            double x = fl(ev, e->kids[0], &a), y = fl(ev, e->kids[1], &b), r = 0;
-            switch (e->op) {
-            case '<': r = x < y; break;
-            case '>': r = x > y; break;
-            case AST_LE: r = x <= y; break;
-            case AST_GE: r = x >= y; break;
-            case AST_EQ: r = fabs(x - y) < EV_EPSILON; break;
-            case AST_NE: r = !(fabs(x - y) < EV_EPSILON); break;
-            default: ev_error(ev, e->span, "unknown operator");
-            }
-            ev_set_float(out, r);
-        }
+        if (a.kind == V_STRING || b.kind == V_STRING) { str_compare(ev, e, &a, &b, out); return; }
+        need_num(ev, e->kids[0], &a, op_name(e->op));
+        need_num(ev, e->kids[1], &b, op_name(e->op));
+        componentwise(ev, e, &a, &b, out);
         return;
     case A_COND:
         if (ev_bool(ev, e->kids[0])) ev_eval(ev, e->kids[1], out);

@@ -22,6 +22,11 @@ static const RtShapeOps *const shape_table[RG__KIND_COUNT] = {
     [RG_SMOOTH_TRIANGLE] = &rt_shape_triangle,
     [RG_POLYGON] = &rt_shape_polygon,
     [RG_POLY_SURF] = &rt_shape_poly,
+    [RG_BLOB] = &rt_shape_blob,                  /* H36: render/shape_blob.c */
+    [RG_SUPERELLIPSOID] = &rt_shape_superellipsoid,   /* H37 */
+    [RG_PRISM] = &rt_shape_prism,                /* H34: render/shape_prism.c */
+    [RG_LATHE] = &rt_shape_lathe,                /* H35: render/shape_lathe.c */
+    [RG_SOR] = &rt_shape_sor,                    /* H35: render/shape_sor.c */
 };
 
 static inline const RtShapeOps *shape_ops(RgKind k)
@@ -447,6 +452,7 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
  * to that one get inside tests, and only that one a normal. */
 
 #define FLAT_MAX (KID_INDEX_MIN * RT_SH_MAX_ROOTS)
+_Static_assert(FLAT_MAX <= 64, "flat_nearest's done mask is 64 bits");
 
 static bool flat_kids(const RgObject *o)
 {
@@ -521,15 +527,15 @@ static bool flat_nearest(const RtGeomCtx *g, const RgObject *o, int mode, bool i
             n++;
         }
     }
-    unsigned done = 0;                 /* n <= FLAT_MAX <= 32 */
+    uint64_t done = 0;                 /* n <= FLAT_MAX <= 64 */
     for (;;) {
         int m = -1;
         for (int c = 0; c < n; c++)
-            if (!(done & (1u << c)) && (m < 0 || ts[c] < ts[m]))
+            if (!(done & ((uint64_t)1 << c)) && (m < 0 || ts[c] < ts[m]))
                 m = c;
         if (m < 0)
             return false;
-        done |= 1u << m;
+        done |= (uint64_t)1 << m;
         if (!flat_keep(g, o, mode, if0, ir, skip, kid[m], v3_madd(lo, ld, ts[m])))
             continue;
         if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, ts[m])))

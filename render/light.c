@@ -1,7 +1,8 @@
-/* light.c — light sources: point, spot, parallel, distance fade, and shadow rays through transparent objects. */
+/* light.c — light sources: point, spot, parallel, distance fade, and shadow rays through transparent objects (area lights: area_light.c). */
 #include "render/trace.h"
 #include "render/raytree.h"
 #include "render/tolerance.h"
+#include "render/area_light.h"
 
 /* POV-Ray's spotlight edge: 0 below low, 1 from high on, a smooth cubic in between. */
 static double cubic_step(double low, double high, double pos)
@@ -26,7 +27,8 @@ void rt_light_pre(const RgLight *l, RtLightPre *pre)
 /* Angular and distance attenuation (POV-Ray 3.7's Attenuate_Light). dir points from the surface
  * to the light; dist is the (positive) distance along it. Angles are the degrees as written:
  * the cone test compares cosines, tightness is an exponent on the cosine. */
-static double attenuate(const RgLight *l, const RtLightPre *pre, V3 dir, double dist)
+static inline __attribute__((always_inline)) double
+attenuate(const RgLight *l, const RtLightPre *pre, V3 dir, double dist)
 {
     double att = 1.0;
     if (l->kind == RG_LIGHT_SPOT) {
@@ -46,6 +48,11 @@ static double attenuate(const RgLight *l, const RtLightPre *pre, V3 dir, double 
             att *= pow(dist, -l->fade_power);
     }
     return att;
+}
+
+double rt_light_attenuate(const RgLight *l, const RtLightPre *pre, V3 dir, double dist)
+{
+    return attenuate(l, pre, dir, dist);
 }
 
 RtRGB rt_light_ray(const RgLight *l, const RtLightPre *pre, V3 p, V3 *dir, double *dist)

@@ -686,6 +686,8 @@ void rt_rec_print_text(FILE *f, const RtRecorder *r, const RgScene *scene, const
     }
     if (r->n > 0 && r->nodes[0].is_ray)
         text_ray(&o, 0, 0);
+    else if (!r->dropped)   /* added 2026-12-20 (camera types): outside the fisheye circle */
+        fputs("no camera ray: the camera has none through this point (black, transmit 1)\n", f);
     if (r->dropped)
         fprintf(f, "(the recorder was full: %ld more ray(s) and term(s) not shown)\n", r->dropped);
 }

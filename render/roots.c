@@ -102,8 +102,13 @@ static int sturm_changes(const Sturm *s, double t)
 static double refine(const Poly *p, const Poly *dp, double a, double b)
 {
     double fa = poly_eval(p, a), fb = poly_eval(p, b);
-    if (fa == 0.0) return a;
     if (fb == 0.0) return b;
+    if (fa == 0.0) {
+        /* a root at a itself is not one of (a, b]'s (a ray starting on the surface): bracket
+         * the counted one with p's sign just right of a, the sign of p'(a) */
+        fa = poly_eval(dp, a);
+        if (fa == 0.0) fa = -fb;
+    }
     if ((fa < 0) == (fb < 0)) {
         /* even-multiplicity root (no sign change): minimise |p| by bisection on p' */
         double lo = a, hi = b;

@@ -183,7 +183,7 @@ typedef struct RgCamera {
     V3 location, direction, right, up;
     const RgNormal *normal;     /* added by H20: camera normal {} perturbing the primary rays, or NULL */
     /* added 2026-12-20 (camera types): the angle as given (degrees; horizontal, and vertical
-     * for spherical), cylinder type 1..4, and the unit basis the non-planar types use */
+     * for spherical), cylinder type 1..4; render/camera.c has each type's mapping */
     double angle, v_angle;
     int cyl_type;
 } RgCamera;

@@ -4,6 +4,7 @@
 #include "render/pattern.h"
 #include "render/tolerance.h"
 #include "render/noise.h"
+#include "render/area_light.h"
 
 /* ---- finish terms ---------------------------------------------------------------------------- */
 
@@ -123,8 +124,10 @@ typedef struct LightSlot {
 } LightSlot;
 
 /* The three light terms add to *acc and return their intensity (what multiplies the light and
- * pigment colours), diffuse -1 when it does not apply. */
-static double diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, double att, bool back,
+ * pigment colours), diffuse -1 when it does not apply. Inlined into both callers (the point
+ * light path and area lightlets), as they were when there was one. */
+static inline __attribute__((always_inline)) double
+diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, double att, bool back,
                           RtThread *t, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
@@ -142,7 +145,8 @@ static double diffuse_one(const Fin *fd, V3 ldir, V3 n, RtRGB lc, RtRGB pig, dou
     return in;
 }
 
-static double phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+static inline __attribute__((always_inline)) double
+phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
     V3 refl = v3_madd(eye, n, -2.0 * v3_dot(eye, n));
@@ -157,7 +161,8 @@ static double phong_one(const Fin *fd, V3 ldir, V3 eye, V3 n, RtRGB lc, RtRGB pi
     return in;
 }
 
-static double specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
+static inline __attribute__((always_inline)) double
+specular_one(const Fin *fd, V3 ldir, V3 reye, V3 n, RtRGB lc, RtRGB pig, RtRGB *acc)
 {
     const RgFinish *f = fd->f;
     V3 h = v3_scale(v3_add(reye, ldir), 0.5);
@@ -191,8 +196,120 @@ static void record_light(RtThread *t, const RgFinish *f, int layer, int light, R
         rt_rec_term(t->rec, RT_T_SPECULAR, layer, light, rgb1(ws), rgb_mul(rgb_sub(all, ph), k));
 }
 
+/* ComputeFullAreaDiffuseLight (area_illumination on): the diffuse, phong and specular terms of
+ * every grid point of an area light, each with 1/(size1*size2) of the shadowed colour lc and its
+ * own direction and attenuation; the grid points are drawn again (jitter) for each layer. The
+ * three sums go to d, ph and sp, their intensities to the w* (-1 when a term never applied). */
+static void lightlets(RtThread *t, const RgLight *l, const RtLightPre *pre, const Fin *fd, V3 p,
+                      V3 n, V3 eye, RtRGB pig, double att, bool dbl, RtRGB lc, RtRGB *d, RtRGB *ph,
+                      RtRGB *sp, double *wd, double *wp, double *ws)
+{
+    V3 a1, a2;
+    rt_area_axes(l, p, &a1, &a2);
+    RtRGB each = rgb_scale(lc, 1.0 / ((double)l->area_size1 * (double)l->area_size2));
+    for (int v = 0; v < l->area_size2; v++)
+        for (int u = 0; u < l->area_size1; u++) {
+            double ju = u, jv = v;
+            if (l->jitter) {
+                ju += rt_area_jitter(t);
+                jv += rt_area_jitter(t);
+            }
+            V3 dir;
+            double dist;
+            rt_area_ray(l, p, rt_area_offset(l, a1, a2, ju, jv), &dir, &dist);
+            RtRGB c = rgb_scale(each, rt_light_attenuate(l, pre, dir, dist));
+            bool back = false;
+            if (!dbl && v3_dot(n, dir) < RT_EPS) {
+                if (fd->f->diffuse_back == 0.0)
+                    continue;
+                back = true;
+            }
+            double w = diffuse_one(fd, dir, n, c, pig, att, back, t, d);
+            if (w >= 0.0)
+                *wd = d_max(*wd, 0.0) + w;
+            if (l->shadowless || back)
+                continue;
+            if (fd->phong > 0.0)
+                *wp = d_max(*wp, 0.0) + phong_one(fd, dir, eye, n, c, pig, ph);
+            if (fd->spec > 0.0)
+                *ws = d_max(*ws, 0.0) + specular_one(fd, dir, v3_neg(eye), n, c, pig, sp);
+        }
+}
+
+/* One area light (or a light with area_illumination) on one layer: lights_on_layer's steps with
+ * the grid's shadow (area_light.c) and, with area_illumination, lightlets instead of the centre;
+ * as in POV-Ray, area_illumination also drops the test for a light behind the surface (even on
+ * a point light, where it changes nothing else). Kept apart so that ordinary lights pay one test. */
+static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit,
+                                                     const Fin *fd, V3 n, RtRGB pig, double att,
+                                                     LightSlot *sl, int i, int layer, RtRGB fil)
+{
+    const RtCtx *c = t->c;
+    const RgLight *l = &c->scene->lights[i];
+    const RgFinish *f = fd->f;
+    bool area = rt_is_area_light(l), full = area && l->area_illumination;
+    bool dbl = (hit->obj->flags & RG_DOUBLE_ILLUMINATE) != 0;
+    if (!sl->ray_done) {
+        sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
+        if (full)   /* attenuated per grid point instead */
+            sl->col = rgb_of(l->color);
+        sl->ray_done = 1;
+    }
+    if (rgb_near_zero(sl->col, RT_EPS)) {
+        if (t->rec)
+            rt_rec_term(t->rec, RT_T_LIGHT_NONE, layer, i + 1, rgb1(0), rgb1(0));
+        return rgb1(0);
+    }
+    bool back = false;
+    if (!dbl && !l->area_illumination && v3_dot(n, sl->dir) < RT_EPS) {
+        if (f->diffuse_back == 0.0) {
+            if (t->rec)
+                rt_rec_term(t->rec, RT_T_LIGHT_BEHIND, layer, i + 1, rgb1(0), rgb1(0));
+            return rgb1(0);
+        }
+        back = true;
+    }
+    if (!sl->shadow_done) {
+        if (c->want_shadows && !l->shadowless)
+            sl->col = area ? rt_area_shadow(t, l, ray, hit->p, sl->dir, sl->dist, sl->col)
+                           : rt_shadow(t, l, ray, hit->p, sl->dir, sl->dist, sl->col);
+        else if (t->rec)
+            rt_rec_term(t->rec, RT_T_SHADOWLESS, layer, i + 1, rgb1(0), rgb1(0));
+        sl->shadow_done = 1;
+    }
+    RtRGB lc = sl->col;
+    if (rgb_near_zero(lc, RT_EPS))
+        return rgb1(0);
+    RtRGB one = rgb1(0), after_d, after_p;
+    double wd = -1.0, wp = -1.0, ws = -1.0;
+    if (full) {
+        RtRGB d = rgb1(0), ph = rgb1(0), sp = rgb1(0);
+        lightlets(t, l, &c->lpre[i], fd, hit->p, n, ray->r.d, pig, att, dbl, lc, &d, &ph, &sp,
+                  &wd, &wp, &ws);
+        after_d = d;
+        after_p = rgb_add(d, ph);
+        one = rgb_add(after_p, sp);
+    } else {
+        wd = diffuse_one(fd, sl->dir, n, lc, pig, att, back, t, &one);
+        after_d = after_p = one;
+        if (!l->shadowless && !back) {
+            if (fd->phong > 0.0)
+                wp = phong_one(fd, sl->dir, ray->r.d, n, lc, pig, &one);
+            after_p = one;
+            if (fd->spec > 0.0)
+                ws = specular_one(fd, sl->dir, v3_neg(ray->r.d), n, lc, pig, &one);
+        }
+    }
+    if (t->rec)
+        record_light(t, f, layer, i + 1, fil, sl->dir, ray->r.d, n, hit->p, wd, wp, ws, after_d,
+                     after_p, one);
+    if (f->irid_amount > 0.0)
+        one = irid(c, f, sl->dir, ray->r.d, n, hit->p, one);
+    return one;
+}
+
 /* ComputeDiffuseLight: every light on one layer; light rays and shadow tests are shared by the
- * layers of one hit through slots. */
+ * layers of one hit through slots. Area lights: area_on_layer. */
 static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const Fin *fd, V3 n,
                              RtRGB pig, double att, LightSlot *slots, int layer, RtRGB fil)
 {
@@ -205,6 +322,10 @@ static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const F
         LightSlot tmp, *sl = i < RT_LIGHT_CACHE ? &slots[i] : &tmp;
         if (i >= RT_LIGHT_CACHE)
             tmp.ray_done = tmp.shadow_done = 0;
+        if (__builtin_expect((l->area_size1 | l->area_illumination) != 0, 0)) {
+            acc = rgb_add(acc, area_on_layer(t, ray, hit, fd, n, pig, att, sl, i, layer, fil));
+            continue;
+        }
         if (!sl->ray_done) {
             sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
             sl->ray_done = 1;

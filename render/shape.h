@@ -6,7 +6,9 @@
 #include <stdbool.h>
 #include "render/scene.h"
 
-#define RT_SH_MAX_ROOTS 4
+/* Crossings a primitive reports per ray (the nearest ones): 8 covers every crossing of the
+ * quadrics, tori and quartics, poly orders up to 8, and lathes/prisms/blobs of a few lumps. */
+#define RT_SH_MAX_ROOTS 8
 
 typedef struct RtRoot { double t; int sub; } RtRoot;   /* sub: which part (face, cap, ...) */
 
@@ -27,6 +29,10 @@ typedef struct RtShapeOps {
 extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_cone,
     rt_shape_disc, rt_shape_quadric, rt_shape_torus;
 extern const RtShapeOps rt_shape_poly;      /* added 2026-12-14 (H24): RG_POLY_SURF */
+extern const RtShapeOps rt_shape_blob;      /* added 2026-12-20 (H36): RG_BLOB */
+extern const RtShapeOps rt_shape_superellipsoid;   /* added 2026-12-20 (H37) */
+extern const RtShapeOps rt_shape_prism;     /* added 2026-12-20 (H34): RG_PRISM */
+extern const RtShapeOps rt_shape_lathe, rt_shape_sor;  /* added 2026-12-20 (H35) */
 
 /* NULL for CSG kinds. */
 const RtShapeOps *rt_shape_ops(RgKind k);

@@ -10,50 +10,53 @@ static void box_corners(const RgObject *o, double lo[3], double hi[3])
     lo[2] = d_min(a.z, b.z); hi[2] = d_max(a.z, b.z);
 }
 
-/* sub: face 0..5 = -x,+x,-y,+y,-z,+z. Where two faces are hit within TOL_BOX of each other
- * (an edge), the face the ray meets most squarely (largest |d| component) is chosen, as
- * POV-Ray's box does with its CLOSE_TOLERANCE, so edges do not get a wrong normal. */
+/* sub: face 0..5 = -x,+x,-y,+y,-z,+z. POV-Ray 3.7's slab order and rules, which decide what
+ * happens at edges and corners: the axes are taken x, y, z; the segment starts at t = 0; a
+ * direction component within TOL_EPSILON of 0 is parallel; for y and z an exit (entry) only
+ * replaces the one found so far when it is nearer (farther) by more than TOL_BOX, and within
+ * TOL_BOX the face met most squarely (larger |d| component) is kept, so edges get the right
+ * normal; an entry beyond the exit misses only when it was taken. The entry is a root when
+ * it lies beyond TOL_BOX, the exit always (equal ones included, as POV-Ray keeps both). */
 static int box_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
     double lo[3], hi[3];
     box_corners(o, lo, hi);
-    double org[3] = {ro.x, ro.y, ro.z}, dir[3] = {rd.x, rd.y, rd.z};
-    double t0[3], t1[3];
-    int f0[3], f1[3], live[3];
-    double tn = -HUGE_VAL, tf = HUGE_VAL;
+    const double org[3] = {ro.x, ro.y, ro.z}, dir[3] = {rd.x, rd.y, rd.z};
+    double tn = 0.0, tf = HUGE_VAL;
+    int fn = 0, ff = 0;
     for (int i = 0; i < 3; i++) {
-        live[i] = dir[i] != 0.0;
-        if (!live[i]) {
+        double d = dir[i];
+        if (fabs(d) <= TOL_EPSILON) {
             if (org[i] < lo[i] || org[i] > hi[i])
                 return 0;
             continue;
         }
-        double inv = 1.0 / dir[i];
-        double a = (lo[i] - org[i]) * inv, b = (hi[i] - org[i]) * inv;
-        f0[i] = 2 * i;
-        f1[i] = 2 * i + 1;
-        if (a > b) { double t = a; a = b; b = t; f0[i] = 2 * i + 1; f1[i] = 2 * i; }
-        t0[i] = a;
-        t1[i] = b;
-        tn = a > tn ? a : tn;
-        tf = b < tf ? b : tf;
+        double ct = i ? TOL_BOX : 0.0;
+        int up = d > 0;                     /* the exit is through hi */
+        double t = ((up ? hi[i] : lo[i]) - org[i]) / d;
+        if (t < tn)
+            return 0;
+        if (t <= tf - ct) {
+            tf = t;
+            ff = 2 * i + up;
+        } else if (i && t <= tf + ct && fabs(d) > fabs(dir[ff >> 1])) {
+            ff = 2 * i + up;
+        }
+        t = ((up ? lo[i] : hi[i]) - org[i]) / d;
+        if (t >= tn + ct) {
+            if (t > tf)
+                return 0;
+            tn = t;
+            fn = 2 * i + !up;
+        } else if (i && t >= tn - ct && fabs(d) > fabs(dir[fn >> 1])) {
+            fn = 2 * i + !up;
+        }
     }
-    if (tn > tf || tn == -HUGE_VAL)
+    if (tf < TOL_BOX)
         return 0;
-    double dl = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-    double tol = TOL_BOX / dl;             /* TOL_BOX in object units, as a ray parameter */
-    int fn = -1, ff = -1;
-    double bn = -1, bf = -1;
-    for (int i = 0; i < 3; i++) {
-        if (!live[i])
-            continue;
-        double w = fabs(dir[i]);
-        if (t0[i] >= tn - tol && w > bn) { bn = w; fn = f0[i]; }
-        if (t1[i] <= tf + tol && w > bf) { bf = w; ff = f1[i]; }
-    }
     int n = 0;
-    if (tn > tmin && tn < tmax) { out[n].t = tn; out[n].sub = fn; n++; }
-    if (tf > tmin && tf < tmax && tf > tn) { out[n].t = tf; out[n].sub = ff; n++; }
+    if (tn > TOL_BOX && tn > tmin && tn < tmax) { out[n].t = tn; out[n].sub = fn; n++; }
+    if (tf > tmin && tf < tmax) { out[n].t = tf; out[n].sub = ff; n++; }
     return n;
 }
 

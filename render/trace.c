@@ -2,6 +2,7 @@
 #include "render/trace.h"
 #include "render/raytree.h"
 #include "render/tolerance.h"
+#include "render/fog.h"
 
 /* ---- interiors a ray is in ------------------------------------------------------------------- */
 
@@ -53,11 +54,13 @@ void rt_trace_init_interiors(RtCtx *c)
     const RgScene *s = c->scene;
     for (int i = 0; i < s->nobjects && c->ncam_interiors < RT_MAX_INTERIORS; i++) {
         const RgObject *o = s->objects[i];
-        if (!o->interior)
+        /* added 2026-12-20 (H31): with fog, objects without an interior count too (POV-Ray
+         * gives every object one): the fog's hollow rule needs to know the camera is in them */
+        if (!o->interior && s->nfogs == 0)
             continue;
         if (rt_inside(o, s->camera.location)) {
-            c->cam_interiors[c->ncam_interiors] = o->interior;
-            c->cam_interior_ids[c->ncam_interiors] = o->interior;
+            rt_interiors_for(o, &c->cam_interior_ids[c->ncam_interiors],
+                             &c->cam_interiors[c->ncam_interiors]);
             c->ncam_interiors++;
         }
     }
@@ -143,6 +146,36 @@ static void texture_colour(RtThread *t, RtTRay *ray, const RtHit *h, double weig
     rt_shade(t, ray, h, tex, rawn, weight, out);
 }
 
+/* POV-Ray fogs a ray's light only while the ray is in no solid (non-hollow) object. */
+static bool fog_hollow(const RgScene *s, const RtInteriors *ins)
+{
+    for (int i = 0; i < ins->n; i++)
+        if (rt_fog_is_solid(s->fogs[0], ins->id[i]))
+            return false;
+    return true;
+}
+
+static void fog(const RtCtx *c, const RtTRay *ray, double depth, RtSample *out)
+{
+    const RgScene *s = c->scene;
+    if (!fog_hollow(s, &ray->ins))
+        return;
+    double col[3] = {out->c.r, out->c.g, out->c.b};
+    rt_fog_apply(s->fogs, s->nfogs, c->noise_generator, ray->r.o, ray->r.d, depth, 0, col, &out->t);
+    out->c = rgb(col[0], col[1], col[2]);
+}
+
+RtRGB rt_fog_shadow(const RtCtx *c, const RgLight *l, const RtInteriors *ins, V3 o, V3 dir,
+                    double len, RtRGB col)
+{
+    const RgScene *s = c->scene;
+    if (s->nfogs == 0 || !l->media_attenuation || !l->media_interaction || !fog_hollow(s, ins))
+        return col;
+    double v[3] = {col.r, col.g, col.b}, tr = 1.0;
+    rt_fog_apply(s->fogs, s->nfogs, c->noise_generator, o, dir, len, 1, v, &tr);
+    return rgb(v[0], v[1], v[2]);
+}
+
 double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtSample *out)
 {
     const RtCtx *c = t->c;
@@ -167,6 +200,8 @@ double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtS
             rt_rec_miss(t->rec);
         sky(c, ray, out);
     }
+    if (c->scene->nfogs > 0)        /* added 2026-12-20 (H31): fog, render/fog.c */
+        fog(c, ray, found ? h.t : RT_FOG_MISS_DEPTH, out);
     if (!continued)
         t->level--;
     if (t->rec)
@@ -178,7 +213,12 @@ void rt_trace_sample(RtThread *t, double px, double py, RtSample *out)
 {
     const RtCtx *c = t->c;
     RtTRay ray;
-    rt_camera_ray(&c->scene->camera, c->width, c->height, px, py, &ray.r);
+    if (!rt_camera_ray(&c->scene->camera, c->width, c->height, px, py, &ray.r)) {
+        /* added 2026-12-20 (camera types): no ray here (outside the fisheye circle) */
+        out->c = rgb1(0.0);
+        out->t = 1.0;
+        return;
+    }
     ray.kind = RT_KIND_PRIMARY;
     ray.hist = 0;
     ray.alpha_bg = c->opt->alpha;

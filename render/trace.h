@@ -117,8 +117,9 @@ typedef struct RtSample { RtRGB c; double t; } RtSample;
 
 /* camera.c */
 /* Primary ray for continuous image coordinates (px, py): pixel (i, j) has its centre at
- * (i + 0.5, j + 0.5), y downward, as POV-Ray samples. */
-void rt_camera_ray(const RgCamera *cam, int width, int height, double px, double py, RtRay *ray);
+ * (i + 0.5, j + 0.5), y downward, as POV-Ray samples. Returns 0 (ray unset) where the camera
+ * has no ray (outside the fisheye/omnimax circle): POV-Ray makes that point black, transmit 1. */
+int rt_camera_ray(const RgCamera *cam, int width, int height, double px, double py, RtRay *ray);
 
 /* trace.c */
 void rt_trace_init_interiors(RtCtx *c);
@@ -136,6 +137,12 @@ bool rt_interiors_remove(RtInteriors *s, const void *id);
 void rt_interiors_push(RtInteriors *s, const void *id, const RgInterior *in);
 /* traces a pixel sample (one camera ray) */
 void rt_trace_sample(RtThread *t, double px, double py, RtSample *out);
+/* added 2026-12-20 (H31): the fog over one segment of a shadow ray (length len from o along
+ * dir, the ray inside the interiors ins) for a light with media_attenuation on, as POV-Ray's
+ * ComputeShadowMedia does: col attenuated (no fog colour added); col itself otherwise. For
+ * light.c's rt_shadow: each segment up to a transparent object, then the rest to the light. */
+RtRGB rt_fog_shadow(const RtCtx *c, const RgLight *l, const RtInteriors *ins, V3 o, V3 dir,
+                    double len, RtRGB col);
 
 /* shade.c */
 /* POV's ComputeLightedTexture for one texture at a hit: colour and transmittance. */

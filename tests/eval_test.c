@@ -14,6 +14,8 @@
  *   ...
  *   %%END
  * `%%DECLARE Name=value` lines in the SDL part become EvOptions.declares (Declare=Name=value).
+ * `%%ANIM clock clock_on frame_number initial_frame final_frame initial_clock final_clock
+ * clock_delta` sets EvOptions' animation values (as the CLI computes them for a frame).
  * The fragment is registered as "t.pov"; include files come from tests/eval/inc and the
  * standard POV-Ray include directory. */
 #define _POSIX_C_SOURCE 200809L
@@ -60,6 +62,7 @@ static void show(const char *label, const char *text)
 
 static char *declares[16];
 static int ndeclares;
+static double anim[8];      /* %%ANIM values, all 0 when the case has none */
 
 static void run_case(const char *file, int line, const char *name, const Buf *sdl,
                      const Buf *out, const Buf *diag, int fail, int has_out)
@@ -84,6 +87,14 @@ static void run_case(const char *file, int line, const char *name, const Buf *sd
         opt.image_height = 240;
         opt.declares = (const char *const *)declares;
         opt.ndeclares = ndeclares;
+        opt.clock = anim[0];
+        opt.clock_on = (int)anim[1];
+        opt.frame_number = (int)anim[2];
+        opt.initial_frame = (int)anim[3];
+        opt.final_frame = (int)anim[4];
+        opt.initial_clock = anim[5];
+        opt.final_clock = anim[6];
+        opt.clock_delta = anim[7];
         Ev *ev = ev_new(s, d, &opt);
         rc = ev_run_ast(ev, ast);
         if (rc == 0) ev_scene(ev);
@@ -144,7 +155,8 @@ static void run_file(const char *dir, const char *fname)
     while ((n = getline(&line, &cap, f)) >= 0) {
         lineno++;
         if (bless && (!in || cur == &sdl) && strncmp(line, "%%OUT", 5) && strncmp(line, "%%DIAG", 6)
-            && strncmp(line, "%%FAIL", 6) && strncmp(line, "%%END", 5) && strncmp(line, "%%DECLARE ", 10))
+            && strncmp(line, "%%FAIL", 6) && strncmp(line, "%%END", 5) && strncmp(line, "%%DECLARE ", 10)
+            && strncmp(line, "%%ANIM ", 7))
             buf_add(&blessed, line, (size_t)n);
         if (!in) {
             if (!strncmp(line, "%%", 2) && line[2] != '%') {
@@ -162,6 +174,7 @@ static void run_file(const char *dir, const char *fname)
                 name[strcspn(name, "\n")] = 0;
                 cur = &sdl;
                 while (ndeclares > 0) free(declares[--ndeclares]);
+                memset(anim, 0, sizeof anim);
             }
             continue;
         }
@@ -172,6 +185,12 @@ static void run_file(const char *dir, const char *fname)
                 declares[ndeclares][strcspn(declares[ndeclares], "\n")] = 0;
                 ndeclares++;
             }
+            continue;
+        }
+        if (!strncmp(line, "%%ANIM ", 7) && cur == &sdl) {
+            if (bless) buf_add(&blessed, line, (size_t)n);
+            char *p = line + 7;
+            for (int i = 0; i < 8; i++) anim[i] = strtod(p, &p);
             continue;
         }
         if (!strncmp(line, "%%OUT", 5)) { cur = &out; has_out = 1; buf_add(&out, "", 0); continue; }

@@ -12,7 +12,9 @@ done
 # every option the help promises is named in it
 for w in +I +O +W +H +A +AM +R +J +L +D +FN +UA +WT +V --output --width --height --threads \
          --quiet --stats --dump-tokens --dump-ast --dump-graph --include-dir --version \
-         --diff --min-psnr --max-off --keep --povray --trace-pixel --json --texture-filter; do
+         --diff --min-psnr --max-off --keep --povray --trace-pixel --json --texture-filter \
+         +K +KFI +KFF +KI +KF +SF +EF +KC Clock= Initial_Frame= Final_Frame= Initial_Clock= \
+         Final_Clock= Subset_Start_Frame= Subset_End_Frame= Cyclic_Animation= Frame_Step=; do
     if grep -q -e "$w" out.txt; then ok; else bad "--help does not mention $w"; fi
 done
 # help wins over a scene and other options, wherever it stands

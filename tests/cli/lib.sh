@@ -1,13 +1,14 @@
 # lib.sh — shared by tests/cli/*.sh: find ./prt and the data, run it, check status and exact text.
 # Each test script sources this, calls the check functions, then `finish` (prints
 # "N passed, N failed" and exits 0 or 1). Scripts run in a fresh scratch directory.
+# tests/repl/lib.sh builds on it (it sets LIB_DATA to its own data folder first).
 set -u
 
 srcdir=${srcdir:-.}
 case $srcdir in /*) ;; *) srcdir=$(pwd)/$srcdir ;; esac
 PRT=${PRT:-$(pwd)/prt}
 case $PRT in /*) ;; *) PRT=$(pwd)/$PRT ;; esac
-DATA=$srcdir/tests/cli/data
+DATA=${LIB_DATA:-$srcdir/tests/cli/data}
 if [ ! -x "$PRT" ]; then
     echo "ERROR: prt binary not found at $PRT (build it first, or set PRT)" >&2
     exit 99

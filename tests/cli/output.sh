@@ -76,8 +76,9 @@ run "$S" +W16 +H12 -q -F
 expect_status 0 "-F"
 expect_no_file sphere.png "-F"
 
-# accepted and ignored: display, quality, streams, bounding, pause, verbose off
-run "$S" +W16 +H12 -q +D -D +Q9 +GA -GS +GAlog.txt +MB25 -P -X +V -V +KFI1 +KFF5 +KI0 +KF1 \
+# accepted and ignored: display, quality, streams, bounding, pause, verbose off (+KI +KF
+# without frames: one image; animations are tests/cli/animation.sh)
+run "$S" +W16 +H12 -q +D -D +Q9 +GA -GS +GAlog.txt +MB25 -P -X +V -V +KI0 +KF1 \
     -c +WL0 +MV3.7 +AG2.5 -o ign.png
 expect_status 0 "ignored options"
 expect_image ign.png "16x12 3 png" "ignored options"

@@ -1,0 +1,48 @@
+/* sweep.h — the shared data of the sweep shapes (prism: render/shape_prism.c, H34; lathe and
+ * sor: H35): a 2-D outline made of cubic segments, with the sweep parameters. */
+#ifndef PRT_SWEEP_H
+#define PRT_SWEEP_H
+
+typedef enum RgSplineType {
+    RG_SPLINE_LINEAR, RG_SPLINE_QUADRATIC, RG_SPLINE_CUBIC, RG_SPLINE_BEZIER
+} RgSplineType;
+
+typedef enum RgSweepType { RG_SWEEP_LINEAR, RG_SWEEP_CONIC } RgSweepType;
+
+/* One segment of the outline, t in [0, 1]:
+ *   u(t) = a[0] t^3 + a[1] t^2 + a[2] t + a[3]
+ *   v(t) = b[0] t^3 + b[1] t^2 + b[2] t + b[3]
+ * prism: (u, v) = (x, z) in the profile plane; lathe: (u, v) = (radius, y).
+ * lo/hi: the segment's bounding box in (u, v). */
+typedef struct RgSweepSeg {
+    double a[4], b[4];
+    double lo[2], hi[2];
+    double slo[2], shi[2];      /* prism: the box the ray test uses (conic sweep: lo/hi scaled
+                                 * by both heights) */
+    double nsign;               /* prism: +1 or -1, makes (v'(t), -u'(t)) point outward */
+} RgSweepSeg;
+
+typedef struct RgSweep {
+    RgSplineType spline;
+    RgSweepType sweep;          /* prism only */
+    double h1, h2;              /* prism: the heights as given (y of the two caps, h1 <= h2 after
+                                 * the builder sorted them) */
+    int open;                   /* prism: no caps (the object also has RG_OPEN) */
+    int nseg;
+    const RgSweepSeg *seg;      /* nseg of them */
+    int npts;
+    const double *pts;          /* the points as given, 2 per point (u, v), for dumps/export */
+    double lo[2], hi[2];        /* the outline's bounding box in (u, v) */
+    double slo[2], shi[2];      /* prism: lo/hi, scaled by the heights for a conic sweep */
+    int degenerate;             /* prism: an unclosed outline POV-Ray ignores (never hit) */
+    /* added (H35) for sor: each segment's a[] is r^2 = a0 y^3 + a1 y^2 + a2 y + a3 (b[] unused)
+     * for y in [lo[1], hi[1]]; the squared radii of the base (y = lo[1]) and cap (y = hi[1])
+     * discs (0: none). Lathe uses the fields above only ((u, v) = (radius, y)). */
+    double base_r2, cap_r2;
+} RgSweep;
+
+/* prism (render/shape_prism.c): sets each seg[i].nsign of s (whose seg is that array) by
+ * probing the outline's inside next to the segment's middle. */
+void rt_prism_orient(const RgSweep *s, RgSweepSeg *seg);
+
+#endif
