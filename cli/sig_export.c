@@ -197,11 +197,23 @@ int cli_sig_export(FILE *f, const RgScene *s, char *why, size_t whylen)
           "// emits its signature colour, no lights\n#version 3.7;\n"
           "global_settings { assumed_gamma 1.0 ambient_light 0 }\n"
           "background { rgb 0 }\n", f);
-    fprintf(f, "camera { %s location ", c->kind == RG_CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+    /* added 2026-12-20 (camera types): the type first, and its angle (kept as given by the
+     * types other than perspective/orthographic, so the vectors stay as written) */
+    static const char *const kinds[] = {
+        [RG_CAM_PERSPECTIVE] = "perspective", [RG_CAM_ORTHOGRAPHIC] = "orthographic",
+        [RG_CAM_FISHEYE] = "fisheye", [RG_CAM_ULTRA_WIDE_ANGLE] = "ultra_wide_angle",
+        [RG_CAM_OMNIMAX] = "omnimax", [RG_CAM_PANORAMIC] = "panoramic",
+        [RG_CAM_CYLINDER] = "cylinder", [RG_CAM_SPHERICAL] = "spherical"};
+    fprintf(f, "camera { %s", kinds[c->kind]);
+    if (c->kind == RG_CAM_CYLINDER) fprintf(f, " %d", c->cyl_type);
+    fputs(" location ", f);
     vec(f, c->location);
     fputs(" direction ", f); vec(f, c->direction);
     fputs(" right ", f); vec(f, c->right);
     fputs(" up ", f); vec(f, c->up);
+    if (c->kind == RG_CAM_SPHERICAL) fprintf(f, " angle %.17g, %.17g", c->angle, c->v_angle);
+    else if (c->kind != RG_CAM_PERSPECTIVE && c->kind != RG_CAM_ORTHOGRAPHIC)
+        fprintf(f, " angle %.17g", c->angle);
     fputs(" }\n", f);
     for (int i = 0; i < s->nobjects; i++) {
         unsigned char rgb[3];

@@ -285,7 +285,6 @@ RgObject *bld_prism_shape(Ev *ev, const Ast *block, EvCursor *c)
     s->pts = pts;
     memcpy(s->lo, lo, sizeof lo);
     memcpy(s->hi, hi, sizeof hi);
-    rt_prism_orient(s, seg);
 
     BldObj *b = bld_alloc(ev, sizeof *b);
     b->o.kind = RG_PRISM;

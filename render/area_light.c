@@ -111,8 +111,9 @@ static RtRGB grid_region(Grid *g, int u1, int v1, int u2, int v2, int level)
     RtRGB c[4] = {grid_point(g, u1, v1), grid_point(g, u2, v1), grid_point(g, u1, v2),
                   grid_point(g, u2, v2)};
     if ((u2 - u1 > 1 || v2 - v1 > 1) &&
-        (level < g->adaptive || colour_distance(c[0], c[1]) > 0.1 || colour_distance(c[1], c[3]) > 0.1 ||
-         colour_distance(c[3], c[2]) > 0.1 || colour_distance(c[2], c[0]) > 0.1)) {
+        (level < g->adaptive || colour_distance(c[0], c[1]) > 0.1 ||
+         colour_distance(c[1], c[3]) > 0.1 || colour_distance(c[3], c[2]) > 0.1 ||
+         colour_distance(c[2], c[0]) > 0.1)) {
         int ulo = (u1 + u2) / 2, uhi = (u1 + u2 + 1) / 2;   /* floor and ceil of the middle */
         int vlo = (v1 + v2) / 2, vhi = (v1 + v2 + 1) / 2;
         c[0] = grid_region(g, u1, v1, ulo, vlo, level + 1);

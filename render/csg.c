@@ -422,14 +422,26 @@ static void obj_all(const RtGeomCtx *g, const RgObject *o, bool inv, V3 ro, V3 r
     const RtShapeOps *ops = shape_ops(o->kind);
     if (ops) {
         RtRoot r[RT_SH_MAX_ROOTS];
-        (*tests)++;
-        int n = ops->isect(o, lo, ld, d_max(tmin, ops->tol), tmax, r);
-        for (int i = 0; i < n; i++) {
-            if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, r[i].t)))
-                continue;
-            V3 lp = v3_madd(lo, ld, r[i].t);
-            V3 nn = to_parent_normal(o, ops->normal(o, lp, r[i].sub));
-            il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o, r[i].sub, lp);
+        double from = d_max(tmin, ops->tol);
+        /* added (H35): lathe and sor report their RT_SH_MAX_ROOTS nearest roots; when the
+         * buffer comes back full they are asked again beyond the farthest, so CSG sees every
+         * crossing (bounded: at most 64 rounds) */
+        bool more = o->kind == RG_LATHE || o->kind == RG_SOR;
+        for (int round = 0; round < 64; round++) {
+            (*tests)++;
+            int n = ops->isect(o, lo, ld, from, tmax, r);
+            double far = from;
+            for (int i = 0; i < n; i++) {
+                far = d_max(far, r[i].t);
+                if (o->nclip && !in_clip(g, o, v3_madd(ro, rd, r[i].t)))
+                    continue;
+                V3 lp = v3_madd(lo, ld, r[i].t);
+                V3 nn = to_parent_normal(o, ops->normal(o, lp, r[i].sub));
+                il_push(out, r[i].t, inv ? v3_neg(nn) : nn, o, r[i].sub, lp);
+            }
+            if (!more || n < RT_SH_MAX_ROOTS || !(far > from))
+                break;
+            from = far;
         }
         return;
     }
@@ -461,6 +473,9 @@ static bool flat_kids(const RgObject *o)
     for (int i = 0; i < o->nkids; i++) {
         const RgObject *k = o->kids[i];
         if (!shape_ops(k->kind) || k->nclip || k->nbound)
+            return false;
+        if (k->kind == RG_LATHE || k->kind == RG_SOR)   /* added (H35): may cross a ray more
+                                                         * than RT_SH_MAX_ROOTS times (obj_all) */
             return false;
     }
     return true;
@@ -613,6 +628,11 @@ bool rt_obj_nearest(const RtGeomCtx *g, const RgObject *o, V3 ro, V3 rd, double 
             best->lp = lp;
             return true;
         }
+        /* added (H35): a clipped lathe/sor whose nearest RT_SH_MAX_ROOTS roots (sorted) were
+         * all clipped away is asked again beyond the farthest */
+        if (o->nclip && n == RT_SH_MAX_ROOTS && (o->kind == RG_LATHE || o->kind == RG_SOR)
+            && r[n - 1].t > tmin)
+            return rt_obj_nearest(g, o, ro, rd, r[n - 1].t, tmax, skip, best, tests);
         return false;
     }
     bool if0, ir;

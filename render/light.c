@@ -118,6 +118,7 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
             }
             return rgb1(0);
         }
+        col = rt_fog_shadow(c, l, &eye->ins, p, dir, dist, col);   /* media_attenuation lights */
         if (t->rec)
             rt_rec_shadow_end(t->rec, RT_END_LIGHT_CLEAR, NULL, 0.0, col);
         return col;
@@ -155,6 +156,7 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
                 return rgb1(0);
             }
             col = rgb_mul(col, filt);
+            col = rt_fog_shadow(c, l, &ins, r.o, dir, h.t, col);
             /* entering or leaving this object's interior */
             if (ins.n == 0 || !rt_interiors_remove(&ins, id))
                 rt_interiors_push(&ins, id, in);
@@ -167,6 +169,8 @@ RtRGB rt_shadow(RtThread *t, const RgLight *l, const RtTRay *eye, V3 p, V3 dir, 
         depth -= h.t;
         r.o = h.p;
     }
+    if (depth > RT_SHADOW_TOL)
+        col = rt_fog_shadow(c, l, &ins, r.o, dir, depth, col);
     if (t->rec)
         rt_rec_shadow_end(t->rec, filtered ? RT_END_LIGHT_FILTERED : RT_END_LIGHT_CLEAR, NULL, 0.0, col);
     return col;

@@ -239,7 +239,7 @@ static void lightlets(RtThread *t, const RgLight *l, const RtLightPre *pre, cons
 /* One area light (or a light with area_illumination) on one layer: lights_on_layer's steps with
  * the grid's shadow (area_light.c) and, with area_illumination, lightlets instead of the centre;
  * as in POV-Ray, area_illumination also drops the test for a light behind the surface (even on
- * a point light, where it changes nothing else). Kept apart so that ordinary lights pay one test. */
+ * a point light, where it changes nothing else). Kept apart: ordinary lights pay one test. */
 static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit,
                                                      const Fin *fd, V3 n, RtRGB pig, double att,
                                                      LightSlot *sl, int i, int layer, RtRGB fil)
@@ -322,7 +322,7 @@ static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const F
         LightSlot tmp, *sl = i < RT_LIGHT_CACHE ? &slots[i] : &tmp;
         if (i >= RT_LIGHT_CACHE)
             tmp.ray_done = tmp.shadow_done = 0;
-        if (__builtin_expect((l->area_size1 | l->area_illumination) != 0, 0)) {
+        if (l->area_size1 > 0 || l->area_illumination) {
             acc = rgb_add(acc, area_on_layer(t, ray, hit, fd, n, pig, att, sl, i, layer, fil));
             continue;
         }

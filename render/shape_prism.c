@@ -53,20 +53,6 @@ static bool in_curve(const RgSweep *s, double u, double v)
     return nc & 1;
 }
 
-void rt_prism_orient(const RgSweep *s, RgSweepSeg *seg)
-{
-    double ext = fmax(s->hi[0] - s->lo[0], s->hi[1] - s->lo[1]);
-    double step = 1e-6 * (ext > 0.0 ? ext : 1.0);
-    for (int i = 0; i < s->nseg; i++) {
-        RgSweepSeg *g = &seg[i];
-        double mx = dhorner(g->b, 0.5), mz = -dhorner(g->a, 0.5), ml = sqrt(mx * mx + mz * mz);
-        g->nsign = 1.0;
-        if (ml > 0.0 && in_curve(s, horner(g->a, 0.5) + step * mx / ml,
-                                 horner(g->b, 0.5) + step * mz / ml))
-            g->nsign = -1.0;
-    }
-}
-
 /* Keeps the RT_SH_MAX_ROOTS nearest hits, sorted. */
 static void keep(RtRoot *out, int *cnt, double t, int sub)
 {
@@ -185,23 +171,24 @@ static double seg_param(const RgSweepSeg *g, double u, double v)
     return best;
 }
 
+/* POV-Ray's normal, which the winding orients (not always outward): (v'(t), 0, -u'(t)) on the
+ * sides (conic: with the y that makes it normal to the cone), +y on both caps. Only the choice
+ * of interior_texture sees the difference; refraction follows the interior stack. */
 static V3 pr_normal(const RgObject *o, V3 p, int sub)
 {
     const RgSweep *s = o->u.sweep.s;
-    if (sub == PR_BASE) return v3(0, -1, 0);
     if (sub < PR_SPLINE || sub - PR_SPLINE >= s->nseg) return v3(0, 1, 0);
     const RgSweepSeg *g = &s->seg[sub - PR_SPLINE];
     if (s->sweep == RG_SWEEP_CONIC) {
         if (!(fabs(p.y) > PR_EPS))
             return v3(0, 1, 0);
         double w = seg_param(g, p.x / p.y, p.z / p.y);
-        double f = g->nsign * (p.y < 0.0 ? -1.0 : 1.0);
-        double nx = f * dhorner(g->b, w), nz = -f * dhorner(g->a, w);
+        double nx = dhorner(g->b, w), nz = -dhorner(g->a, w);
         V3 n = v3(nx, -(p.x * nx + p.z * nz) / p.y, nz);
         return v3_dot(n, n) > 0.0 ? n : v3(0, 1, 0);
     }
     double w = seg_param(g, p.x, p.z);
-    V3 n = v3(g->nsign * dhorner(g->b, w), 0.0, -g->nsign * dhorner(g->a, w));
+    V3 n = v3(dhorner(g->b, w), 0.0, -dhorner(g->a, w));
     return v3_dot(n, n) > 0.0 ? n : v3(0, 1, 0);
 }
 

@@ -19,7 +19,6 @@ typedef struct RgSweepSeg {
     double lo[2], hi[2];
     double slo[2], shi[2];      /* prism: the box the ray test uses (conic sweep: lo/hi scaled
                                  * by both heights) */
-    double nsign;               /* prism: +1 or -1, makes (v'(t), -u'(t)) point outward */
 } RgSweepSeg;
 
 typedef struct RgSweep {
@@ -40,9 +39,5 @@ typedef struct RgSweep {
      * discs (0: none). Lathe uses the fields above only ((u, v) = (radius, y)). */
     double base_r2, cap_r2;
 } RgSweep;
-
-/* prism (render/shape_prism.c): sets each seg[i].nsign of s (whose seg is that array) by
- * probing the outline's inside next to the segment's middle. */
-void rt_prism_orient(const RgSweep *s, RgSweepSeg *seg);
 
 #endif

@@ -127,6 +127,9 @@ rm -f clock*.png
 run clock.pov +W8 +H6 +KFI8 +KFF10 -q
 for f in clock08.png clock09.png clock10.png; do expect_file $f "frames 8 to 10"; done
 rm -f clock*.png
+run clock.pov +W8 +H6 +KFI1 +KFF9 +KC +SF8 -q
+for f in clock08.png clock09.png; do expect_file $f "cyclic 1 to 9: the digits of frame 10"; done
+rm -f clock*.png
 run clock.pov +W8 +H6 +KFI1 +KFF2 +Oout7 -q
 for f in out71.png out72.png; do expect_file $f "+Oout7"; done
 run clock.pov +W8 +H6 +KFI1 +KFF2 -o sub.tga -q
