@@ -1,5 +1,5 @@
 // prt-test: +W160 +H120 -A
-// tests: prism with a glass interior (ior 1.5, refraction and reflection through a hollow-free solid with a hole)
+// tests: prism with a glass interior (ior 1.5: refraction, reflection, total internal reflection) through a solid with a hole; lifted 0.02 off the floor (a base cap on the plane speckles in both renderers)
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 4, -6> look_at <0, 0.5, 0> }
