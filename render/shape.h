@@ -12,6 +12,26 @@
 
 typedef struct RtRoot { double t; int sub; } RtRoot;   /* sub: which part (face, cap, ...) */
 
+/* Adds root (t, sub) to out[0..*n), kept sorted by t and holding the RT_SH_MAX_ROOTS nearest
+ * (a root farther than all of a full list is dropped). */
+static inline void rt_root_keep(RtRoot *out, int *n, double t, int sub)
+{
+    int i = *n;
+    if (i == RT_SH_MAX_ROOTS) {
+        if (t >= out[i - 1].t)
+            return;
+        i--;
+    } else {
+        (*n)++;
+    }
+    while (i > 0 && out[i - 1].t > t) {
+        out[i] = out[i - 1];
+        i--;
+    }
+    out[i].t = t;
+    out[i].sub = sub;
+}
+
 /* Everything is in the object's own coordinates (before o->xf). The ray direction is not unit:
  * t is the same parameter as along the caller's ray. */
 typedef struct RtShapeOps {

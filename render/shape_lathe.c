@@ -43,23 +43,6 @@ static int cub_roots01(const double *p, double v, double *out)
     return m;
 }
 
-/* Keeps the RT_SH_MAX_ROOTS nearest roots, sorted. */
-static void keep(RtRoot *out, int *n, double t, int sub)
-{
-    int i = *n < RT_SH_MAX_ROOTS ? (*n)++ : RT_SH_MAX_ROOTS;
-    if (i == RT_SH_MAX_ROOTS) {
-        if (t >= out[RT_SH_MAX_ROOTS - 1].t)
-            return;
-        i = RT_SH_MAX_ROOTS - 1;
-    }
-    while (i > 0 && out[i - 1].t > t) {
-        out[i] = out[i - 1];
-        i--;
-    }
-    out[i].t = t;
-    out[i].sub = sub;
-}
-
 /* Whether the unit ray P + k D can meet the segment's ring box: its slab in y and, there, its
  * radius (a conservative cull; POV-Ray's bounding cylinders do the same job). */
 static bool seg_possible(const RgSweepSeg *g, V3 P, V3 D, double r, double m, double pp)
@@ -137,7 +120,7 @@ static int lathe_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax,
             if (!flat) {
                 double t = cub(F, w[i]) / D.y / len;
                 if (t > tmin && t > LA_DEPTH_TOL && t < tmax && t < TOL_MAX_DIST) {
-                    keep(out, &n, t, j);
+                    rt_root_keep(out, &n, t, j);
                     if (any)
                         return n;
                 }
@@ -148,7 +131,7 @@ static int lathe_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax,
             for (int q = 0; q < nk; q++) {
                 double t = kk[q] / len;
                 if (t > tmin && t > LA_DEPTH_TOL && t < tmax && t < TOL_MAX_DIST) {
-                    keep(out, &n, t, j);
+                    rt_root_keep(out, &n, t, j);
                     if (any)
                         return n;
                 }

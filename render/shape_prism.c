@@ -53,21 +53,6 @@ static bool in_curve(const RgSweep *s, double u, double v)
     return nc & 1;
 }
 
-/* Keeps the RT_SH_MAX_ROOTS nearest hits, sorted. */
-static void keep(RtRoot *out, int *cnt, double t, int sub)
-{
-    int n = *cnt;
-    if (n == RT_SH_MAX_ROOTS) {
-        if (t >= out[n - 1].t) return;
-        n--;
-    }
-    int i = n;
-    while (i > 0 && out[i - 1].t > t) { out[i] = out[i - 1]; i--; }
-    out[i].t = t;
-    out[i].sub = sub;
-    *cnt = n + 1;
-}
-
 /* Whether the 2-D ray P + k D can reach the box lo..hi (POV's modified Cohen-Sutherland). */
 static bool reaches(const double lo[2], const double hi[2], V3 P, V3 D)
 {
@@ -104,7 +89,7 @@ static int pr_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, R
             if (conic) { u /= h; v /= h; }
             double t = k / len;
             if (t > tmin && t < tmax && in_curve(s, u, v))
-                keep(out, &cnt, t, w ? PR_BASE : PR_CAP);
+                rt_root_keep(out, &cnt, t, w ? PR_BASE : PR_CAP);
         }
     }
     if (!(fabs(D.x) > PR_EPS || fabs(D.z) > PR_EPS))
@@ -148,7 +133,7 @@ static int pr_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, R
             }
             double h = P.y + k * D.y, t = k / len;
             if (h >= h1 && h <= h2 && t > tmin && t < tmax)
-                keep(out, &cnt, t, PR_SPLINE + j);
+                rt_root_keep(out, &cnt, t, PR_SPLINE + j);
         }
     }
     return cnt;

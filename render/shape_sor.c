@@ -15,22 +15,6 @@ static double cub(const double *c, double t)
     return ((c[0] * t + c[1]) * t + c[2]) * t + c[3];
 }
 
-static void keep(RtRoot *out, int *n, double t, int sub)
-{
-    int i = *n < RT_SH_MAX_ROOTS ? (*n)++ : RT_SH_MAX_ROOTS;
-    if (i == RT_SH_MAX_ROOTS) {
-        if (t >= out[RT_SH_MAX_ROOTS - 1].t)
-            return;
-        i = RT_SH_MAX_ROOTS - 1;
-    }
-    while (i > 0 && out[i - 1].t > t) {
-        out[i] = out[i - 1];
-        i--;
-    }
-    out[i].t = t;
-    out[i].sub = sub;
-}
-
 static bool hit_ok(double t, double tmin, double tmax)
 {
     return t > tmin && t > SO_DEPTH_TOL && t < tmax && t < TOL_MAX_DIST;
@@ -94,7 +78,7 @@ static int sor_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, R
             double k = (hy[q] - P.y) / D.y;
             double u = P.x + k * D.x, v = P.z + k * D.z;
             if (u * u + v * v <= hr2[q] && hit_ok(k / len, tmin, tmax)) {
-                keep(out, &n, k / len, q);
+                rt_root_keep(out, &n, k / len, q);
                 if (any)
                     return n;
             }
@@ -128,7 +112,7 @@ static int sor_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, R
         for (int q = 0; q < nk; q++) {
             double h = P.y + kr[q] * D.y;
             if (h >= g->lo[1] && h <= g->hi[1] && hit_ok(kr[q] / len, tmin, tmax)) {
-                keep(out, &n, kr[q] / len, SO_CURVE + i);
+                rt_root_keep(out, &n, kr[q] / len, SO_CURVE + i);
                 if (any)
                     return n;
             }
