@@ -80,6 +80,25 @@ static void widen(const Value *v, int n, double out[5])
     for (int i = 0; i < m && i < 5; i++) out[i] = v->u.v[i];
 }
 
+/* The common kind of a binary operation on a vector or colour: both operands widened into x
+ * and y, out's kind and size set (a colour wins, else the longer vector); returns the size. */
+static int promote(const Value *a, const Value *b, double x[5], double y[5], Value *out)
+{
+    int n;
+    VKind k;
+    if (a->kind == V_COLOR || b->kind == V_COLOR) { k = V_COLOR; n = 5; }
+    else {
+        k = V_VECTOR;
+        int na = a->kind == V_VECTOR ? a->n : 0, nb = b->kind == V_VECTOR ? b->n : 0;
+        n = na > nb ? na : nb;
+    }
+    widen(a, n, x);
+    widen(b, n, y);
+    out->kind = k;
+    out->n = n;
+    return n;
+}
+
 static void arith(Ev *ev, const Ast *e, int op, const Value *a, const Value *b, Value *out)
 {
     const char *opname = op == '+' ? "'+'" : op == '-' ? "'-'" : op == '*' ? "'*'" : "'/'";
@@ -99,19 +118,8 @@ static void arith(Ev *ev, const Ast *e, int op, const Value *a, const Value *b, 
         ev_set_float(out, r);
         return;
     }
-    int n;
-    VKind k;
-    if (a->kind == V_COLOR || b->kind == V_COLOR) { k = V_COLOR; n = 5; }
-    else {
-        k = V_VECTOR;
-        int na = a->kind == V_VECTOR ? a->n : 0, nb = b->kind == V_VECTOR ? b->n : 0;
-        n = na > nb ? na : nb;
-    }
     double x[5], y[5];
-    widen(a, n, x);
-    widen(b, n, y);
-    out->kind = k;
-    out->n = n;
+    int n = promote(a, b, x, y, out);
     int warned = 0;
     for (int i = 0; i < 5; i++) {
         double r = 0;
@@ -172,19 +180,8 @@ static void componentwise(Ev *ev, const Ast *e, const Value *a, const Value *b, 
         ev_set_float(out, rel1(e->op, a->u.f, b->u.f));
         return;
     }
-    int n;
-    VKind k;
-    if (a->kind == V_COLOR || b->kind == V_COLOR) { k = V_COLOR; n = 5; }
-    else {
-        k = V_VECTOR;
-        int na = a->kind == V_VECTOR ? a->n : 0, nb = b->kind == V_VECTOR ? b->n : 0;
-        n = na > nb ? na : nb;
-    }
     double x[5], y[5];
-    widen(a, n, x);
-    widen(b, n, y);
-    out->kind = k;
-    out->n = n;
+    int n = promote(a, b, x, y, out);
     for (int i = 0; i < 5; i++) out->u.v[i] = i < n ? rel1(e->op, x[i], y[i]) : 0;
 }
 
