@@ -7,6 +7,7 @@
 #include "render/mesh.h"
 #include "render/sweep.h"
 #include "render/blob.h"
+#include "render/bicubic.h"     /* H41 */
 
 static void vec(FILE *f, V3 v)
 {
@@ -96,6 +97,19 @@ static int object(FILE *f, const RgObject *o, const char *tex, int depth, char *
             fputs(" }", f);
         }
         if (o->flags & RG_STURM) fputs(" sturm", f);
+        break;
+    }
+    case RG_BICUBIC: {          /* H41 */
+        const RgBicubic *b = o->u.bicubic.p;
+        fprintf(f, "bicubic_patch { type %d flatness %.17g u_steps %d v_steps %d accuracy %.17g",
+                b->type, b->flatness, b->u_steps, b->v_steps, b->accuracy);
+        fputs(" uv_vectors", f);
+        for (int k = 0; k < 4; k++)
+            fprintf(f, "%s <%.17g, %.17g>", k ? "," : "", b->st[k][0], b->st[k][1]);
+        for (int k = 0; k < 16; k++) {
+            fputs(k ? ", " : " ", f);
+            vec(f, b->cp[k / 4][k % 4]);
+        }
         break;
     }
     case RG_SUPERELLIPSOID:     /* H37 */

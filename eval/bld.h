@@ -56,6 +56,11 @@ typedef struct BldCamera {
     const RgNormal *normal;     /* added by H20: camera normal {}, or NULL */
     double h_angle, v_angle;    /* added 2026-12-20: spherical angle H V (360, 180) */
     int cyl_type;               /* added 2026-12-20: cylinder 1..4 */
+    /* added 2026-12-20 (H43): focal blur; focal_point is applied at the end of the block
+     * (#version < 3.5: at once), focal_dist < 0 until then */
+    double aperture, focal_dist, confidence, variance;
+    int blur_samples, blur_samples_min, had_focal_point;
+    V3 focal_point;
 } BldCamera;
 
 enum {
@@ -89,6 +94,14 @@ void bld_place_light(Ev *ev, const RgLight *l);
 int bld_is_mesh_kw(int kw);
 /* Reads the shape's own items from c (the caller then reads the object modifiers). */
 RgObject *bld_mesh_shape(Ev *ev, const Ast *block, EvCursor *c);
+
+/* ---- bld_bicubic.c (added 2026-12-20, H41): bicubic_patch { }; the caller reads the modifiers ---- */
+RgObject *bld_bicubic_shape(Ev *ev, const Ast *block, EvCursor *c);
+/* At placement: the patches in o's tree are subdivided in world space, as POV-Ray does. */
+void bld_bicubic_place(Ev *ev, RgObject *o);
+
+/* ---- bld_julia.c (added 2026-12-20, H42): julia_fractal { }; the caller reads the modifiers ---- */
+RgObject *bld_julia_shape(Ev *ev, const Ast *block, EvCursor *c);
 
 /* ---- bld_blob.c (added 2026-12-20, H36): blob { }; the caller reads the modifiers ---- */
 RgObject *bld_blob_shape(Ev *ev, const Ast *block, EvCursor *c);
@@ -168,6 +181,10 @@ void bld_resolve_camera(const BldCamera *in, RgCamera *out);
 /* ---- bld_fog.c (added 2026-12-20, H31) ---- */
 void bld_fog(Ev *ev, const Ast *block);     /* fog {} at top level: appended to scene->fogs */
 void bld_fog_finish(Ev *ev);                /* end of parsing: which objects stop fog */
+
+/* ---- bld_rainbow.c (added 2026-12-20, H44) ---- */
+void bld_rainbow(Ev *ev, const Ast *block);     /* rainbow {} at top level: scene->rainbows */
+void bld_rainbow_finish(Ev *ev);                /* end of parsing: which objects hide them */
 
 /* ---- helpers (bld_scene.c) ---- */
 void *bld_alloc(Ev *ev, size_t n);

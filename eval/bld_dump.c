@@ -20,6 +20,7 @@
 #include "render/pattern.h"
 #include "render/sweep.h"
 #include "render/blob.h"
+#include "render/bicubic.h"     /* H41 */
 
 static void num(FILE *o, double d)
 {
@@ -249,6 +250,14 @@ static void object(FILE *o, const RgObject *ob, int depth)
             xform(o, c->xf);
         }
         fputs(" ]", o);
+        break;
+    }
+    case RG_BICUBIC: {          /* H41 */
+        const RgBicubic *b = ob->u.bicubic.p;
+        fprintf(o, " type %d", b->type);
+        put_num(o, " flatness ", b->flatness);
+        fprintf(o, " u_steps %d v_steps %d pieces %d", b->u_steps, b->v_steps, b->nleaves);
+        for (int k = 0; k < 16; k++) put_vec(o, " ", b->cp[k / 4][k % 4]);
         break;
     }
     case RG_SUPERELLIPSOID:     /* H37 */

@@ -24,8 +24,8 @@ static int is_unsupported_shape_kw(int kw)
 {
     if (is_mesh_kw(kw)) return 0;
     switch (kw) {
-    case K_bicubic_patch: case K_height_field: case K_isosurface:
-    case K_julia_fractal: case K_parametric:
+    case K_height_field: case K_isosurface:
+    case K_parametric:              /* (julia_fractal: H42, eval/bld_julia.c) */
     case K_polynomial:
     case K_sphere_sweep: case K_text: case K_ovus:
     case K_mesh: case K_mesh2: case K_triangle: case K_smooth_triangle: case K_polygon:
@@ -43,6 +43,8 @@ int bld_is_object_kw(int kw)
     case K_difference: case K_object: case K_light_source:
     case K_quartic: case K_cubic: case K_poly:
     case K_superellipsoid:          /* eval/bld_super.c (H37) */
+    case K_bicubic_patch:           /* eval/bld_bicubic.c (H41) */
+    case K_julia_fractal:           /* eval/bld_julia.c (H42) */
     case K_blob:                    /* eval/bld_blob.c (H36) */
     case K_prism:                   /* eval/bld_prism.c (H34) */
     case K_lathe: case K_sor:       /* eval/bld_lathe.c (H35) */
@@ -236,6 +238,7 @@ static int is_patch(const RgObject *o)
 {
     if (o->kind == RG_TRIANGLE || o->kind == RG_SMOOTH_TRIANGLE) return 1;
     if (o->kind == RG_MESH) return !(o->u.mesh.m && o->u.mesh.m->has_inside);
+    if (o->kind == RG_BICUBIC) return 1;      /* H41 */
     return 0;
 }
 
@@ -578,6 +581,12 @@ static RgObject *shape(Ev *ev, const Ast *block, EvCursor *c)
     case K_superellipsoid:
         o = bld_superellipsoid(ev, block, c);     /* eval/bld_super.c (H37) */
         break;
+    case K_bicubic_patch:
+        o = bld_bicubic_shape(ev, block, c);      /* eval/bld_bicubic.c (H41) */
+        break;
+    case K_julia_fractal:
+        o = bld_julia_shape(ev, block, c);        /* eval/bld_julia.c (H42) */
+        break;
     case K_blob:
         o = bld_blob_shape(ev, block, c);         /* eval/bld_blob.c (H36) */
         break;
@@ -753,6 +762,7 @@ void bld_place_object(Ev *ev, RgObject *o)
     if (is_csg(o->kind) && o->nkids == 0) return;   /* lights only */
     Inherit none = {NULL, NULL, NULL, 0, -1};
     post(ev, o, none);
+    bld_bicubic_place(ev, o);       /* H41: patches are subdivided in world space */
     RgScene *s = ev->scene;
     s->objects = grow(ev, s->objects, s->nobjects, sizeof *s->objects);
     s->objects[s->nobjects++] = o;

@@ -57,6 +57,23 @@ static void camera_defaults(BldCamera *c)
     c->h_angle = 360;   /* spherical: POV-Ray's defaults */
     c->v_angle = 180;
     c->cyl_type = 1;
+    /* H43: focal blur off (POV-Ray's Camera::Init) */
+    c->aperture = 0;
+    c->blur_samples = c->blur_samples_min = 0;
+    c->confidence = 0.9;
+    c->variance = 1.0 / 10000.0;
+    c->focal_dist = -1;
+    c->had_focal_point = 0;
+}
+
+/* H43: the end of a camera block: focal_point gives the focal distance |focal_point - location|
+ * (location before the transforms); without one the direction's length (0 becomes 1). */
+static void camera_focal_finish(BldCamera *c)
+{
+    if (c->had_focal_point) c->focal_dist = v3_len(v3_sub(c->focal_point, c->location));
+    c->had_focal_point = 0;
+    if (c->focal_dist < 0) c->focal_dist = v3_len(c->direction);
+    if (c->focal_dist == 0) c->focal_dist = 1;
 }
 
 static void camera_transform(BldCamera *c, const Xform *t)
@@ -164,16 +181,49 @@ static int camera_common_item(Ev *ev, EvCursor *c, const Ast *it, BldCamera *cam
     case K_location: cam->location = ev_next_vector(ev, c); return 1;
     case K_direction: cam->direction = ev_next_vector(ev, c); return 1;
     case K_sky: cam->sky = ev_next_vector(ev, c); return 1;
-    case K_aperture: case K_blur_samples: case K_focal_point: case K_confidence:
-    case K_variance: {
-        ev_warning(ev, it->span, "focal blur is not supported yet ('%s' ignored)",
-                   kw_name(it->op));
-        const Ast *q;
-        while ((q = ev_peek(ev, c)) && ev_is_expr(q)) {
-            Value skip;
-            ev_next(ev, c);
-            ev_eval(ev, q, &skip);
+    /* H43: focal blur (render/focal_blur.c). blur_samples N: at most N rays; blur_samples
+     * MIN, MAX (#version >= 3.5): at least MIN (a MAX of 0 means N alone); both truncated to
+     * integers. confidence outside (0, 1) and variance outside [0, 1] keep the value they
+     * had, with POV-Ray's warning. */
+    case K_aperture: cam->aperture = ev_next_float(ev, c); return 1;
+    case K_blur_samples: {
+        double n = ev_next_float(ev, c);
+        if (!((int)n > 0)) ev_error(ev, c->last, "blur_samples must be at least 1");
+        if (n >= 1e6) ev_error(ev, c->last, "blur_samples %g is too large (at most 999999)", n);
+        double m = legacy ? 0 : bld_opt_float(ev, c, 0);
+        if (m >= 1e6) ev_error(ev, c->last, "blur_samples %g is too large (at most 999999)", m);
+        if ((int)m == 0) {
+            cam->blur_samples = (int)n;
+            cam->blur_samples_min = 0;
+        } else {
+            if ((int)n > (int)m)
+                ev_error(ev, c->last, "blur_samples minimum %d is larger than the maximum %d",
+                         (int)n, (int)m);
+            cam->blur_samples_min = (int)n;
+            cam->blur_samples = (int)m;
         }
+        return 1;
+    }
+    case K_focal_point:
+        cam->focal_point = ev_next_vector(ev, c);
+        cam->had_focal_point = 1;
+        if (legacy) {   /* applied at once, from the location given so far */
+            cam->focal_dist = v3_len(v3_sub(cam->focal_point, cam->location));
+            cam->had_focal_point = 0;
+        }
+        return 1;
+    case K_confidence: {
+        double k = ev_next_float(ev, c);
+        if (k > 0 && k < 1) cam->confidence = k;
+        else ev_warning(ev, c->last, "confidence %g is not between 0 and 1 (exclusive): "
+                        "keeping %g", k, cam->confidence);
+        return 1;
+    }
+    case K_variance: {
+        double k = ev_next_float(ev, c);
+        if (k >= 0 && k <= 1) cam->variance = k;
+        else ev_warning(ev, c->last, "variance %g is not between 0 and 1: keeping %g", k,
+                        cam->variance);
         return 1;
     }
     default: return 0;
@@ -220,6 +270,7 @@ static void camera_legacy(Ev *ev, EvCursor *c, const Ast *block, BldCamera *cam)
         default: bld_unexpected(ev, it, "camera");
         }
     }
+    camera_focal_finish(cam);   /* H43 */
     perpendicular_check(ev, cam, block->span);
 }
 
@@ -338,6 +389,7 @@ void bld_camera(Ev *ev, const Ast *block, BldCamera *cam)
     if (had_look_at) apply_look_at(ev, cam, look_at, look_at_span, 1);
     if (cam->type == BLD_CAM_ORTHOGRAPHIC && ((!had_up && !had_right) || had_angle))
         ortho_resize(cam);
+    camera_focal_finish(cam);   /* H43: before the transforms, as POV-Ray */
     camera_transform(cam, &acc);
     perpendicular_check(ev, cam, block->span);
 }
@@ -368,6 +420,12 @@ void bld_resolve_camera(const BldCamera *in, RgCamera *out)
     out->direction = in->direction;
     out->right = in->right;
     out->up = in->up;
+    out->aperture = in->aperture;   /* H43: focal blur */
+    out->focal_distance = in->focal_dist > 0 ? in->focal_dist : 1.0;
+    out->confidence = in->confidence;
+    out->variance = in->variance;
+    out->blur_samples = in->blur_samples;
+    out->blur_samples_min = in->blur_samples_min;
 }
 
 /* ---- light_source ------------------------------------------------------------------------ */
@@ -660,7 +718,8 @@ void bld_toplevel(Ev *ev, const Ast *block)
         return;
     case K_background: background(ev, block); return;
     case K_fog: bld_fog(ev, block); return;            /* eval/bld_fog.c */
-    case K_rainbow: case K_media:
+    case K_rainbow: bld_rainbow(ev, block); return;    /* eval/bld_rainbow.c (H44) */
+    case K_media:
         ev_error(ev, block->span, "%s is not supported yet", kw_name(block->op));
     default: break;
     }
@@ -713,4 +772,5 @@ void bld_finish(Ev *ev)
 {
     bld_resolve_camera(&ev->bld->cam, &ev->scene->camera);
     bld_fog_finish(ev);     /* eval/bld_fog.c */
+    bld_rainbow_finish(ev); /* eval/bld_rainbow.c (H44) */
 }

@@ -1,6 +1,7 @@
 /* aa.c — anti-aliasing as POV-Ray 3.7 does it: method 1 (supersample pixels that differ from neighbours), method 2 (adaptive), deterministic jitter. */
 #include <string.h>
 #include "render/trace.h"
+#include "render/focal_blur.h"
 
 /* Sample coordinates are continuous image positions: pixel (i, j) covers [i, i+1) x [j, j+1)
  * and its centre is (i + 0.5, j + 0.5). */
@@ -14,7 +15,10 @@ static float f32(double v)
 
 static void sample(RtThread *t, double x, double y, RtSample *out)
 {
-    rt_trace_sample(t, x, y, out);
+    if (t->c->focal)    /* H43: camera aperture (render/focal_blur.c) */
+        rt_focal_blur_sample(t, t->c->focal, x, y, out);
+    else
+        rt_trace_sample(t, x, y, out);
     out->c = rgb(f32(out->c.r), f32(out->c.g), f32(out->c.b));
     out->t = f32(out->t);
 }

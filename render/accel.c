@@ -9,6 +9,9 @@
 #include "render/tolerance.h"
 
 #define RAY_FLAG_MASK (RG_NO_SHADOW | RG_NO_IMAGE | RG_NO_REFLECTION)
+/* added (H45): an entry that only shadow rays see (query_init adds it to every other ray's
+ * skip mask; no RgObject flag uses this bit) */
+#define ENTRY_SHADOW_ONLY (1u << 30)
 #define STAT_SLOTS 64
 
 /* A top-level entry: object o placed by pxf (o's parent space -> world; NULL = identity);
@@ -53,6 +56,9 @@ struct RtAccel {
     int nxfs, capx;
     RtBvh bvh;
     RtGeomCtx *geom;         /* BVHs over the children of big CSG nodes */
+    RgObject *unb;           /* added (H45): copies, without bounded_by, of the top-level objects */
+    const RgObject **unb_orig; /* whose bound POV-Ray removes (bound_removed), and the originals */
+    int nunb;
     StatSlot stats[STAT_SLOTS];
     int oom;
 };
@@ -130,13 +136,61 @@ static void place(RtAccel *a, const RgObject *o, const Xform *pxf, unsigned flag
     add_entry(a, o, pxf, flags);
 }
 
+/* added (H45): whether POV-Ray's Remove_Bounds (+UR, on by default) drops this top-level
+ * object's bounded_by (Link_To_Frame in the 3.7 parser: any object but a CSG, a poly / cubic /
+ * quartic, a text or a quadric keeps only the box of its bounds, cut at parse time). CSG
+ * children keep their bounds: the rule looks at frame-level objects only. */
+static bool bound_removed(const RgObject *o)
+{
+    if (!o->nbound)
+        return false;
+    switch (o->kind) {
+    case RG_UNION: case RG_MERGE: case RG_INTERSECTION: case RG_DIFFERENCE:
+    case RG_POLY_SURF: case RG_QUADRIC:
+        return false;
+    default:
+        return true;
+    }
+}
+
+/* added (H45): an object whose bound POV-Ray removed is cut by the bound's box in the bounding
+ * hierarchy (bbox.cpp Build_Bounding_Slabs copies the cut box into the leaf), which eye,
+ * reflected and first-time shadow rays meet; but the light's shadow cache (trace.cpp
+ * TracePointLightShadowRay: the object that last blocked this light is tested first, directly)
+ * meets the object's own box, the uncut one, so once the object has blocked the light through
+ * its bound, POV-Ray's shadow rays see the whole object. Which pixels come before that depends
+ * on POV-Ray's render order and threads (a notch of light that moves with +BS and between
+ * runs), so prt takes the cache as filled: the original entry is skipped by shadow rays
+ * (RG_NO_SHADOW on the entry) and a copy without bounded_by is seen by shadow rays only. */
+static void place_top(RtAccel *a, const RgObject *o)
+{
+    if (!bound_removed(o)) {
+        place(a, o, NULL, 0);
+        return;
+    }
+    RgObject *c = &a->unb[a->nunb];
+    *c = *o;
+    c->bound = NULL;
+    c->nbound = 0;
+    a->unb_orig[a->nunb++] = o;
+    add_entry(a, o, NULL, RG_NO_SHADOW);
+    add_entry(a, c, NULL, ENTRY_SHADOW_ONLY);
+}
+
 RtAccel *rt_accel_build(const RgScene *scene)
 {
     RtAccel *a = calloc(1, sizeof *a);
     if (!a)
         return NULL;
+    int nrm = 0;
     for (int i = 0; i < scene->nobjects; i++)
-        place(a, scene->objects[i], NULL, 0);
+        nrm += bound_removed(scene->objects[i]);
+    a->unb = calloc((size_t)nrm + 1, sizeof *a->unb);
+    a->unb_orig = calloc((size_t)nrm + 1, sizeof *a->unb_orig);
+    if (!a->unb || !a->unb_orig)
+        a->oom = 1;
+    for (int i = 0; i < scene->nobjects && !a->oom; i++)
+        place_top(a, scene->objects[i]);
     a->geom = rt_geom_ctx_build(scene);
     if (!a->geom)
         a->oom = 1;
@@ -178,6 +232,8 @@ void rt_accel_free(RtAccel *a)
     free(a->xfs);
     free(a->bounded);
     free(a->unbounded);
+    free(a->unb);
+    free(a->unb_orig);
     rt_bvh_free(&a->bvh);
     rt_geom_ctx_free(a->geom);
     free(a);
@@ -326,6 +382,8 @@ static inline void query_init(Query *q, const RtAccel *a, const RtRay *ray, doub
     q->d = ray->d;
     q->tmin = tmin;
     q->skip = rt_skip_mask(flags);
+    if (!(q->skip & RG_NO_SHADOW))
+        q->skip |= ENTRY_SHADOW_ONLY;      /* added (H45): see place_top */
     q->found = false;
     q->best_pxf = NULL;
     q->tests = 0;
@@ -381,6 +439,8 @@ bool rt_intersect(const RtAccel *a, const RtRay *ray, double tmin, double tmax, 
     hit->p = v3_madd(ray->o, ray->d, q.best.t);
     hit->n = v3_norm(n);
     hit->obj = q.best.obj;
+    if (a->nunb && hit->obj >= a->unb && hit->obj < a->unb + a->nunb)
+        hit->obj = a->unb_orig[hit->obj - a->unb];    /* added (H45): the copy's original */
     hit->sub = q.best_direct ? q.best_sub : q.best.sub;
     hit->lp = q.best.lp;
     return true;

@@ -6,6 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "render/trace.h"
+#include "render/focal_blur.h"
 
 void rt_options_default(RtOptions *o)
 {
@@ -253,6 +254,7 @@ int rt_ctx_init(RtCtx *cp, const RgScene *scene, const RtOptions *opt, RtStats *
     double t0 = now_seconds();
     c.accel = rt_accel_build(scene);
     rt_trace_init_interiors(&c);
+    c.focal = rt_focal_blur_new(&scene->camera);    /* H43: NULL without aperture */
     if (st)
         st->build_seconds = now_seconds() - t0;
     *cp = c;
@@ -263,6 +265,8 @@ int rt_ctx_init(RtCtx *cp, const RgScene *scene, const RtOptions *opt, RtStats *
 void rt_ctx_release(RtCtx *c)
 {
     rt_accel_free((RtAccel *)c->accel);
+    rt_focal_blur_free((RtFocalBlur *)c->focal);    /* H43 */
+    c->focal = NULL;
     free((void *)c->lpre);
     c->accel = NULL;
     c->lpre = NULL;

@@ -12,6 +12,8 @@ const char *rg_kind_name(RgKind k)
         [RG_POLYGON] = "polygon", [RG_POLY_SURF] = "poly",
         [RG_PRISM] = "prism", [RG_LATHE] = "lathe", [RG_SOR] = "sor", [RG_BLOB] = "blob",
         [RG_SUPERELLIPSOID] = "superellipsoid",
+        [RG_BICUBIC] = "bicubic_patch",     /* H41 */
+        [RG_JULIA] = "julia_fractal",       /* H42 */
     };
     return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
 }

@@ -84,6 +84,8 @@ typedef enum RgKind {
     RG_PRISM, RG_LATHE, RG_SOR,         /* sweeps: render/shape_sweep*.c (struct RgSweep) */
     RG_BLOB,                            /* render/shape_blob.c (struct RgBlob) */
     RG_SUPERELLIPSOID,                  /* render/shape_superellipsoid.c */
+    RG_BICUBIC,                         /* render/shape_bicubic.c (H41; struct RgBicubic) */
+    RG_JULIA,                           /* render/shape_julia.c (H42; struct RgJulia) */
     RG__KIND_COUNT
 } RgKind;
 
@@ -142,6 +144,8 @@ struct RgObject {
         struct { const struct RgSweep *s; } sweep;
         struct { const struct RgBlob *b; } blob;                /* shared by copies */
         struct { double e, n; } superellipsoid;                 /* east-west, north-south exponents */
+        struct { const struct RgBicubic *p; } bicubic;          /* H41: render/bicubic.h; shared by copies */
+        struct { const struct RgJulia *j; } julia;              /* H42: render/julia.h; shared by copies */
     } u;
 };
 
@@ -186,6 +190,10 @@ typedef struct RgCamera {
      * for spherical), cylinder type 1..4; render/camera.c has each type's mapping */
     double angle, v_angle;
     int cyl_type;
+    /* added 2026-12-20 (H43, focal blur; render/focal_blur.c): on when aperture != 0 and
+     * blur_samples > 0; focal_distance along direction (already defaulted by eval) */
+    double aperture, focal_distance, confidence, variance;
+    int blur_samples, blur_samples_min;
 } RgCamera;
 
 /* ---- the scene ------------------------------------------------------------------------- */
@@ -224,6 +232,9 @@ typedef struct RgScene {
     /* added 2026-12-20: fogs in source order (render/fog.c owns struct RgFog), or NULL */
     const struct RgFog *const *fogs;
     int nfogs;
+    /* added 2026-12-20 (H44): rainbows in source order (render/rainbow.c owns struct RgRainbow), or NULL */
+    const struct RgRainbow *const *rainbows;
+    int nrainbows;
 } RgScene;
 
 #endif

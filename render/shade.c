@@ -236,19 +236,23 @@ static void lightlets(RtThread *t, const RgLight *l, const RtLightPre *pre, cons
         }
 }
 
-/* One area light (or a light with area_illumination) on one layer: lights_on_layer's steps with
- * the grid's shadow (area_light.c) and, with area_illumination, lightlets instead of the centre;
- * as in POV-Ray, area_illumination also drops the test for a light behind the surface (even on
- * a point light, where it changes nothing else). Kept apart: ordinary lights pay one test. */
-static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit,
-                                                     const Fin *fd, V3 n, RtRGB pig, double att,
-                                                     LightSlot *sl, int i, int layer, RtRGB fil)
+/* Light i on one layer (ComputeDiffuseLight's body for one light): the light ray (shared by the
+ * layers through the slot), the behind-the-surface test, the shadow, then diffuse, phong and
+ * specular. area_path: the light has an area_light or area_illumination — the grid's shadow
+ * (area_light.c) and, with area_illumination, lightlets instead of the centre; as in POV-Ray,
+ * area_illumination also drops the behind test (even on a point light, where it changes nothing
+ * else). Always inlined, so that for ordinary lights (area_path false) the area code folds away. */
+static inline __attribute__((always_inline)) void one_light(RtThread *t, RtTRay *ray,
+                                                             const RtHit *hit, const Fin *fd, V3 n,
+                                                             RtRGB pig, double att, LightSlot *sl,
+                                                             int i, int layer, RtRGB fil,
+                                                             bool area_path, RtRGB *acc)
 {
     const RtCtx *c = t->c;
     const RgLight *l = &c->scene->lights[i];
     const RgFinish *f = fd->f;
-    bool area = rt_is_area_light(l), full = area && l->area_illumination;
-    bool dbl = (hit->obj->flags & RG_DOUBLE_ILLUMINATE) != 0;
+    bool area = area_path && rt_is_area_light(l), full = area && l->area_illumination;
+    bool illum = area_path && l->area_illumination;
     if (!sl->ray_done) {
         sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
         if (full)   /* attenuated per grid point instead */
@@ -258,14 +262,14 @@ static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, c
     if (rgb_near_zero(sl->col, RT_EPS)) {
         if (t->rec)
             rt_rec_term(t->rec, RT_T_LIGHT_NONE, layer, i + 1, rgb1(0), rgb1(0));
-        return rgb1(0);
+        return;
     }
     bool back = false;
-    if (!dbl && !l->area_illumination && v3_dot(n, sl->dir) < RT_EPS) {
+    if (!illum && !(hit->obj->flags & RG_DOUBLE_ILLUMINATE) && v3_dot(n, sl->dir) < RT_EPS) {
         if (f->diffuse_back == 0.0) {
             if (t->rec)
                 rt_rec_term(t->rec, RT_T_LIGHT_BEHIND, layer, i + 1, rgb1(0), rgb1(0));
-            return rgb1(0);
+            return;
         }
         back = true;
     }
@@ -279,11 +283,12 @@ static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, c
     }
     RtRGB lc = sl->col;
     if (rgb_near_zero(lc, RT_EPS))
-        return rgb1(0);
+        return;
     RtRGB one = rgb1(0), after_d, after_p;
     double wd = -1.0, wp = -1.0, ws = -1.0;
     if (full) {
         RtRGB d = rgb1(0), ph = rgb1(0), sp = rgb1(0);
+        bool dbl = (hit->obj->flags & RG_DOUBLE_ILLUMINATE) != 0;
         lightlets(t, l, &c->lpre[i], fd, hit->p, n, ray->r.d, pig, att, dbl, lc, &d, &ph, &sp,
                   &wd, &wp, &ws);
         after_d = d;
@@ -305,74 +310,34 @@ static __attribute__((noinline)) RtRGB area_on_layer(RtThread *t, RtTRay *ray, c
                      after_p, one);
     if (f->irid_amount > 0.0)
         one = irid(c, f, sl->dir, ray->r.d, n, hit->p, one);
-    return one;
+    *acc = rgb_add(*acc, one);
+}
+
+/* Area lights and area_illumination, kept out of line: ordinary lights pay one test. */
+static __attribute__((noinline)) void area_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit,
+                                                    const Fin *fd, V3 n, RtRGB pig, double att,
+                                                    LightSlot *sl, int i, int layer, RtRGB fil,
+                                                    RtRGB *acc)
+{
+    one_light(t, ray, hit, fd, n, pig, att, sl, i, layer, fil, true, acc);
 }
 
 /* ComputeDiffuseLight: every light on one layer; light rays and shadow tests are shared by the
- * layers of one hit through slots. Area lights: area_on_layer. */
+ * layers of one hit through slots. */
 static RtRGB lights_on_layer(RtThread *t, RtTRay *ray, const RtHit *hit, const Fin *fd, V3 n,
                              RtRGB pig, double att, LightSlot *slots, int layer, RtRGB fil)
 {
-    const RtCtx *c = t->c;
-    const RgScene *s = c->scene;
-    const RgFinish *f = fd->f;
+    const RgScene *s = t->c->scene;
     RtRGB acc = rgb1(0);
     for (int i = 0; i < s->nlights; i++) {
         const RgLight *l = &s->lights[i];
         LightSlot tmp, *sl = i < RT_LIGHT_CACHE ? &slots[i] : &tmp;
         if (i >= RT_LIGHT_CACHE)
             tmp.ray_done = tmp.shadow_done = 0;
-        if (l->area_size1 > 0 || l->area_illumination) {
-            acc = rgb_add(acc, area_on_layer(t, ray, hit, fd, n, pig, att, sl, i, layer, fil));
-            continue;
-        }
-        if (!sl->ray_done) {
-            sl->col = rt_light_ray(l, &c->lpre[i], hit->p, &sl->dir, &sl->dist);
-            sl->ray_done = 1;
-        }
-        if (rgb_near_zero(sl->col, RT_EPS)) {
-            if (t->rec)
-                rt_rec_term(t->rec, RT_T_LIGHT_NONE, layer, i + 1, rgb1(0), rgb1(0));
-            continue;
-        }
-        bool back = false;
-        if (!(hit->obj->flags & RG_DOUBLE_ILLUMINATE)) {
-            if (v3_dot(n, sl->dir) < RT_EPS) {
-                if (f->diffuse_back != 0.0)
-                    back = true;
-                else {
-                    if (t->rec)
-                        rt_rec_term(t->rec, RT_T_LIGHT_BEHIND, layer, i + 1, rgb1(0), rgb1(0));
-                    continue;
-                }
-            }
-        }
-        if (!sl->shadow_done) {
-            if (c->want_shadows && !l->shadowless)
-                sl->col = rt_shadow(t, l, ray, hit->p, sl->dir, sl->dist, sl->col);
-            else if (t->rec)
-                rt_rec_term(t->rec, RT_T_SHADOWLESS, layer, i + 1, rgb1(0), rgb1(0));
-            sl->shadow_done = 1;
-        }
-        RtRGB lc = sl->col;
-        if (rgb_near_zero(lc, RT_EPS))
-            continue;
-        RtRGB one = rgb1(0);
-        double wd = diffuse_one(fd, sl->dir, n, lc, pig, att, back, t, &one), wp = -1.0, ws = -1.0;
-        RtRGB after_d = one, after_p = one;
-        if (!l->shadowless && !back) {
-            if (fd->phong > 0.0)
-                wp = phong_one(fd, sl->dir, ray->r.d, n, lc, pig, &one);
-            after_p = one;
-            if (fd->spec > 0.0)
-                ws = specular_one(fd, sl->dir, v3_neg(ray->r.d), n, lc, pig, &one);
-        }
-        if (t->rec)
-            record_light(t, f, layer, i + 1, fil, sl->dir, ray->r.d, n, hit->p, wd, wp, ws, after_d,
-                         after_p, one);
-        if (f->irid_amount > 0.0)
-            one = irid(c, f, sl->dir, ray->r.d, n, hit->p, one);
-        acc = rgb_add(acc, one);
+        if (l->area_size1 > 0 || l->area_illumination)
+            area_on_layer(t, ray, hit, fd, n, pig, att, sl, i, layer, fil, &acc);
+        else
+            one_light(t, ray, hit, fd, n, pig, att, sl, i, layer, fil, false, &acc);
     }
     return acc;
 }

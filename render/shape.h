@@ -51,6 +51,8 @@ extern const RtShapeOps rt_shape_sphere, rt_shape_box, rt_shape_plane, rt_shape_
 extern const RtShapeOps rt_shape_poly;      /* added 2026-12-14 (H24): RG_POLY_SURF */
 extern const RtShapeOps rt_shape_blob;      /* added 2026-12-20 (H36): RG_BLOB */
 extern const RtShapeOps rt_shape_superellipsoid;   /* added 2026-12-20 (H37) */
+extern const RtShapeOps rt_shape_bicubic;   /* added 2026-12-20 (H41): RG_BICUBIC */
+extern const RtShapeOps rt_shape_julia;     /* added 2026-12-20 (H42): RG_JULIA */
 extern const RtShapeOps rt_shape_prism;     /* added 2026-12-20 (H34): RG_PRISM */
 extern const RtShapeOps rt_shape_lathe, rt_shape_sor;  /* added 2026-12-20 (H35) */
 

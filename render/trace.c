@@ -3,6 +3,7 @@
 #include "render/raytree.h"
 #include "render/tolerance.h"
 #include "render/fog.h"
+#include "render/rainbow.h"
 
 /* ---- interiors a ray is in ------------------------------------------------------------------- */
 
@@ -56,7 +57,7 @@ void rt_trace_init_interiors(RtCtx *c)
         const RgObject *o = s->objects[i];
         /* added 2026-12-20 (H31): with fog, objects without an interior count too (POV-Ray
          * gives every object one): the fog's hollow rule needs to know the camera is in them */
-        if (!o->interior && s->nfogs == 0)
+        if (!o->interior && s->nfogs == 0 && s->nrainbows == 0)    /* rainbows too (H44) */
             continue;
         if (rt_inside(o, s->camera.location)) {
             rt_interiors_for(o, &c->cam_interior_ids[c->ncam_interiors],
@@ -165,6 +166,19 @@ static void fog(const RtCtx *c, const RtTRay *ray, double depth, RtSample *out)
     out->c = rgb(col[0], col[1], col[2]);
 }
 
+/* added 2026-12-20 (H44): POV-Ray's rainbows, applied before fog on rays in no solid object
+ * (render/rainbow.c). */
+static void rainbow(const RtCtx *c, const RtTRay *ray, double depth, RtSample *out)
+{
+    const RgScene *s = c->scene;
+    for (int i = 0; i < ray->ins.n; i++)
+        if (rt_rainbow_is_solid(s->rainbows[0], ray->ins.id[i]))
+            return;
+    double col[3] = {out->c.r, out->c.g, out->c.b};
+    rt_rainbow_apply(s->rainbows, s->nrainbows, ray->r.d, depth, col, &out->t);
+    out->c = rgb(col[0], col[1], col[2]);
+}
+
 RtRGB rt_fog_shadow(const RtCtx *c, const RgLight *l, const RtInteriors *ins, V3 o, V3 dir,
                     double len, RtRGB col)
 {
@@ -200,6 +214,8 @@ double rt_trace_ray(RtThread *t, RtTRay *ray, double weight, bool continued, RtS
             rt_rec_miss(t->rec);
         sky(c, ray, out);
     }
+    if (c->scene->nrainbows > 0)    /* added 2026-12-20 (H44): rainbow, render/rainbow.c */
+        rainbow(c, ray, found ? h.t : RT_FOG_MISS_DEPTH, out);
     if (c->scene->nfogs > 0)        /* added 2026-12-20 (H31): fog, render/fog.c */
         fog(c, ray, found ? h.t : RT_FOG_MISS_DEPTH, out);
     if (!continued)

@@ -68,6 +68,8 @@ typedef struct RtCtx {
     RtRGB irid_wl;              /* iridescence wavelengths */
     int noise_generator;
     int all_opaque;             /* every object is opaque: a shadow ray ends at its first hit */
+    const struct RtFocalBlur *focal;    /* added 2026-12-20 (H43): render/focal_blur.c, NULL
+                                         * without camera aperture */
 } RtCtx;
 
 /* Interiors a ray is currently inside (innermost last); id distinguishes objects that share the

@@ -2,6 +2,7 @@
 #include "render/image_map.h"
 #include "render/accel.h"
 #include "render/mesh.h"
+#include "render/bicubic.h"     /* H41 */
 
 #include <math.h>
 
@@ -67,6 +68,7 @@ bool rt_object_uv(const RgObject *o, int sub, V3 lp, double *u, double *v)
     case RG_SPHERE: sphere_uv(o, lp, u, v); return true;
     case RG_BOX: box_uv(o, sub, lp, u, v); return true;
     case RG_TORUS: torus_uv(o, lp, u, v); return true;
+    case RG_BICUBIC: rt_bicubic_uv(o->u.bicubic.p, sub, lp, u, v); return true;   /* H41 */
 #ifdef PRT_WITH_MESH
     case RG_MESH: return rt_mesh_uv(o, sub, lp, u, v);
 #endif
