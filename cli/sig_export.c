@@ -8,6 +8,7 @@
 #include "render/sweep.h"
 #include "render/blob.h"
 #include "render/bicubic.h"     /* H41 */
+#include "render/julia.h"       /* H42 */
 
 static void vec(FILE *f, V3 v)
 {
@@ -110,6 +111,19 @@ static int object(FILE *f, const RgObject *o, const char *tex, int depth, char *
             fputs(k ? ", " : " ", f);
             vec(f, b->cp[k / 4][k % 4]);
         }
+        break;
+    }
+    case RG_JULIA: {            /* H42 */
+        const RgJulia *j = o->u.julia.j;
+        fprintf(f, "julia_fractal { <%.17g, %.17g, %.17g, %.17g> %s ", j->c[0], j->c[1], j->c[2],
+                j->c[3], j->algebra == RG_JULIA_QUATERNION ? "quaternion" : "hypercomplex");
+        if (j->func == RG_JF_PWR)
+            fprintf(f, "pwr(%.17g, %.17g)", j->pwr[0], j->pwr[1]);
+        else
+            fputs(rg_julia_func_name(j->func), f);
+        fprintf(f, " max_iteration %d precision %.17g slice <%.17g, %.17g, %.17g, %.17g>, %.17g",
+                j->max_iter, j->precision, j->slice[0], j->slice[1], j->slice[2], j->slice[3],
+                j->slice_dist);
         break;
     }
     case RG_SUPERELLIPSOID:     /* H37 */

@@ -34,9 +34,12 @@ static void next_uv(Ev *ev, EvCursor *c, double out[2])
     ev_eval(ev, a, &v);
     if (v.kind == V_FLOAT) {
         out[0] = out[1] = v.u.f;
-    } else if (v.kind == V_VECTOR && v.n >= 2) {
+    } else if (v.kind == V_VECTOR && v.n == 2) {
         out[0] = v.u.v[0];
         out[1] = v.u.v[1];
+    } else if (v.kind == V_VECTOR) {
+        ev_error(ev, a->span, "bicubic_patch: uv_vectors needs 4 2-D vectors, not a %d-D one",
+                 v.n);
     } else {
         ev_error(ev, a->span, "bicubic_patch: uv_vectors needs 4 2-D vectors, not a %s",
                  ev_kind_name(v.kind));
@@ -114,6 +117,11 @@ points:
         a = ev_next(ev, c);
         b->cp[k / 4][k % 4] = ev_vector(ev, a);
     }
+    {
+        const Ast *a = ev_peek(ev, c);
+        if (a && ev_is_expr(a))
+            ev_error(ev, a->span, "bicubic_patch takes 16 control points; this is a 17th");
+    }
     for (int k = 0; k < 16; k++) {
         V3 p = b->cp[k / 4][k % 4];
         if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z))
@@ -124,8 +132,11 @@ points:
         ev_warning(ev, type_at, "Patch type no longer supported. Using type 1.");
         b->type = 1;
     }
-    if (!type_given)
-        ev_error(ev, block->span, "bicubic_patch needs a type (type 0 or type 1)");
+    if (!type_given) {
+        Span kw = block->span;      /* the keyword only */
+        if (kw.end - kw.beg > 13) kw.end = kw.beg + 13;
+        ev_error(ev, kw, "bicubic_patch needs a type (type 0 or type 1)");
+    }
     if (b->type < 0)
         ev_error(ev, type_at, "undefined bicubic patch type %d (use type 0 or type 1)", b->type);
     if (b->u_steps > RT_BEZ_MAX_STEPS || b->v_steps > RT_BEZ_MAX_STEPS) {
@@ -134,7 +145,7 @@ points:
         if (b->u_steps > RT_BEZ_MAX_STEPS) b->u_steps = RT_BEZ_MAX_STEPS;
         if (b->v_steps > RT_BEZ_MAX_STEPS) b->v_steps = RT_BEZ_MAX_STEPS;
     }
-    rt_bicubic_build(b, NULL, bz_alloc, ev);
+    /* the tree is built when the patch is placed (bld_bicubic_place), in world space */
 
     BldObj *bo = bld_alloc(ev, sizeof *bo);
     bo->o.kind = RG_BICUBIC;
@@ -155,15 +166,36 @@ static void place(Ev *ev, RgObject *o, const Xform *chain, int depth)
         else acc = *o->xf;
         w = &acc;
     }
-    if (o->kind == RG_BICUBIC && o->u.bicubic.p && w && !xf_is_identity(w)) {
-        RgBicubic *b = bld_alloc(ev, sizeof *b);
-        *b = *o->u.bicubic.p;
-        rt_bicubic_build(b, w, bz_alloc, ev);
-        o->u.bicubic.p = b;
+    if (o->kind == RG_BICUBIC && o->nclip > 0) {
+        /* POV-Ray 3.7 never tests a patch's hits against its clipped_by (bezier.cpp keeps
+         * every hit): the patch is rendered whole, so prt drops the clip */
+        ev_warning(ev, o->span, "clipped_by has no effect on a bicubic_patch (POV-Ray 3.7 "
+                   "renders the whole patch)");
+        if (o->bound == o->clip) {
+            o->bound = NULL;
+            o->nbound = 0;
+        }
+        o->clip = NULL;
+        o->nclip = 0;
+    }
+    if (o->kind == RG_BICUBIC && o->u.bicubic.p) {
+        if (w && !xf_is_identity(w)) {
+            RgBicubic *b = bld_alloc(ev, sizeof *b);
+            *b = *o->u.bicubic.p;
+            rt_bicubic_build(b, w, bz_alloc, ev);
+            o->u.bicubic.p = b;
+        } else if (!o->u.bicubic.p->nnodes) {
+            /* untransformed: the shared data gets its object-space tree once */
+            rt_bicubic_build((RgBicubic *)o->u.bicubic.p, NULL, bz_alloc, ev);
+        }
     }
     if (depth > 200)
         return;
     for (int i = 0; i < o->nkids; i++) place(ev, o->kids[i], w, depth + 1);
+    /* clipped_by / bounded_by objects live in o's parent space */
+    for (int i = 0; i < o->nclip; i++) place(ev, o->clip[i], chain, depth + 1);
+    if (o->bound != o->clip)
+        for (int i = 0; i < o->nbound; i++) place(ev, o->bound[i], chain, depth + 1);
 }
 
 void bld_bicubic_place(Ev *ev, RgObject *o)

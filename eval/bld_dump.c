@@ -21,6 +21,7 @@
 #include "render/sweep.h"
 #include "render/blob.h"
 #include "render/bicubic.h"     /* H41 */
+#include "render/julia.h"       /* H42 */
 
 static void num(FILE *o, double d)
 {
@@ -258,6 +259,22 @@ static void object(FILE *o, const RgObject *ob, int depth)
         put_num(o, " flatness ", b->flatness);
         fprintf(o, " u_steps %d v_steps %d pieces %d", b->u_steps, b->v_steps, b->nleaves);
         for (int k = 0; k < 16; k++) put_vec(o, " ", b->cp[k / 4][k % 4]);
+        break;
+    }
+    case RG_JULIA: {            /* H42 */
+        const RgJulia *j = ob->u.julia.j;
+        fputs(" c <", o);
+        for (int k = 0; k < 4; k++) { if (k) fputs(", ", o); num(o, j->c[k]); }
+        fprintf(o, "> %s %s", j->algebra == RG_JULIA_QUATERNION ? "quaternion" : "hypercomplex",
+                rg_julia_func_name(j->func));
+        if (j->func == RG_JF_PWR) { put_num(o, " (", j->pwr[0]); put_num(o, ", ", j->pwr[1]); fputs(")", o); }
+        fprintf(o, " max_iteration %d", j->max_iter);
+        put_num(o, " precision ", j->precision);
+        fputs(" slice <", o);
+        for (int k = 0; k < 4; k++) { if (k) fputs(", ", o); num(o, j->slice[k]); }
+        put_num(o, ">, ", j->slice_dist);
+        put_num(o, " radius2 ", j->radius2);
+        put_num(o, " exit2 ", j->exit2);
         break;
     }
     case RG_SUPERELLIPSOID:     /* H37 */

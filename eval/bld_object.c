@@ -620,6 +620,7 @@ static void csg_add(Ev *ev, RgObject *o, Value *v, const Ast *it)
     if (is_csg(k->kind) && k->nkids == 0) return;
     o->kids = grow(ev, o->kids, o->nkids, sizeof *o->kids);
     o->kids[o->nkids++] = k;
+    if (k->kind == RG_JULIA) k->flags |= RG_CSG_CHILD;     /* H42: render/shape_julia.c */
 }
 
 /* union|merge|intersection|difference { OBJECTS... [OBJECT_MODIFIERS...] } */

@@ -9,9 +9,10 @@
 #include "render/tolerance.h"
 
 #define RAY_FLAG_MASK (RG_NO_SHADOW | RG_NO_IMAGE | RG_NO_REFLECTION)
-/* added (H45): an entry that only shadow rays see (query_init adds it to every other ray's
- * skip mask; no RgObject flag uses this bit) */
-#define ENTRY_SHADOW_ONLY (1u << 30)
+/* added (H45): an entry whose object lost its bounded_by to Remove_Bounds (place_top): rays
+ * other than shadow rays must meet its cut box first. No RgObject flag (nor skip mask) uses
+ * this bit. */
+#define ENTRY_BOXCUT (1u << 30)
 #define STAT_SLOTS 64
 
 /* A top-level entry: object o placed by pxf (o's parent space -> world; NULL = identity);
@@ -57,7 +58,8 @@ struct RtAccel {
     RtBvh bvh;
     RtGeomCtx *geom;         /* BVHs over the children of big CSG nodes */
     RgObject *unb;           /* added (H45): copies, without bounded_by, of the top-level objects */
-    const RgObject **unb_orig; /* whose bound POV-Ray removes (bound_removed), and the originals */
+    const RgObject **unb_orig; /* whose bound POV-Ray removes (bound_removed), the originals, */
+    V3 *unb_lo, *unb_hi;     /* and the boxes their bounds cut them to (place_top) */
     int nunb;
     StatSlot stats[STAT_SLOTS];
     int oom;
@@ -153,28 +155,70 @@ static bool bound_removed(const RgObject *o)
     }
 }
 
-/* added (H45): an object whose bound POV-Ray removed is cut by the bound's box in the bounding
- * hierarchy (bbox.cpp Build_Bounding_Slabs copies the cut box into the leaf), which eye,
- * reflected and first-time shadow rays meet; but the light's shadow cache (trace.cpp
- * TracePointLightShadowRay: the object that last blocked this light is tested first, directly)
- * meets the object's own box, the uncut one, so once the object has blocked the light through
- * its bound, POV-Ray's shadow rays see the whole object. Which pixels come before that depends
- * on POV-Ray's render order and threads (a notch of light that moves with +BS and between
- * runs), so prt takes the cache as filled: the original entry is skipped by shadow rays
- * (RG_NO_SHADOW on the entry) and a copy without bounded_by is seen by shadow rays only. */
+/* added (H45): Remove_Bounds leaves the object its bounding box cut to the boxes of its bounds
+ * (the 3.7 parser, at the end of the object's modifiers, when that is smaller in volume), and
+ * the eye and reflected rays meet that box along the whole ray (objects.cpp Find_Intersection:
+ * Intersect_BBox up to HUGE_VAL; not just up to the nearest hit so far), not the bound itself.
+ * Shadow rays in POV-Ray mostly see the whole object: the light's shadow cache (trace.cpp
+ * TracePointLightShadowRay) tests the object that last blocked the light first, and that test
+ * passes where the cut box would not, so once the object has blocked the light through its box,
+ * the rest of its shadow is whole. Which pixels come before that depends on POV-Ray's render
+ * blocks and threads (a notch of light that moves with +BS, and between runs with several
+ * threads), so prt takes the cache as filled: shadow rays test the whole object. The entry is a
+ * copy of the object without bounded_by, placed by its own bounds; ENTRY_BOXCUT sends the other
+ * rays through the cut box first (test_entry). */
 static void place_top(RtAccel *a, const RgObject *o)
 {
     if (!bound_removed(o)) {
         place(a, o, NULL, 0);
         return;
     }
-    RgObject *c = &a->unb[a->nunb];
+    int k = a->nunb++;
+    RgObject *c = &a->unb[k];
     *c = *o;
     c->bound = NULL;
     c->nbound = 0;
-    a->unb_orig[a->nunb++] = o;
-    add_entry(a, o, NULL, RG_NO_SHADOW);
-    add_entry(a, c, NULL, ENTRY_SHADOW_ONLY);
+    a->unb_orig[k] = o;
+    V3 olo, ohi, lo = v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL), hi = v3(HUGE_VAL, HUGE_VAL, HUGE_VAL);
+    for (int i = 0; i < o->nbound; i++) {
+        V3 l, h;
+        if ((o->bound[i]->flags & RG_INVERSE) || !rt_obj_bounds_parent(o->bound[i], &l, &h))
+            continue;
+        lo = v3(d_max(lo.x, l.x), d_max(lo.y, l.y), d_max(lo.z, l.z));
+        hi = v3(d_min(hi.x, h.x), d_min(hi.y, h.y), d_min(hi.z, h.z));
+    }
+    bool own = rt_obj_bounds_parent(c, &olo, &ohi);
+    double vcut = (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
+    double vown = own ? (ohi.x - olo.x) * (ohi.y - olo.y) * (ohi.z - olo.z) : HUGE_VAL;
+    unsigned f = 0;
+    if (!(vcut < vown) || !isfinite(vcut)) {
+        /* the object's own box stays: nothing to meet first */
+    } else {
+        a->unb_lo[k] = lo;
+        a->unb_hi[k] = hi;
+        f = ENTRY_BOXCUT;
+    }
+    add_entry(a, c, NULL, f);
+}
+
+/* added (H45): whether the ray meets box lo..hi beyond tmin (POV-Ray's Intersect_BBox). */
+static bool ray_meets_box(V3 o, V3 d, double tmin, V3 lo, V3 hi)
+{
+    double t0 = tmin, t1 = HUGE_VAL;
+    const double oo[3] = {o.x, o.y, o.z}, dd[3] = {d.x, d.y, d.z};
+    const double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    for (int i = 0; i < 3; i++) {
+        double inv = 1.0 / dd[i];
+        double ta = (l[i] - oo[i]) * inv, tb = (h[i] - oo[i]) * inv;
+        if (ta > tb) { double t = ta; ta = tb; tb = t; }
+        if (!(ta <= tb))            /* NaN: the ray runs in the slab's plane */
+            return false;
+        t0 = d_max(t0, ta);
+        t1 = d_min(t1, tb);
+        if (t0 > t1)
+            return false;
+    }
+    return true;
 }
 
 RtAccel *rt_accel_build(const RgScene *scene)
@@ -187,7 +231,9 @@ RtAccel *rt_accel_build(const RgScene *scene)
         nrm += bound_removed(scene->objects[i]);
     a->unb = calloc((size_t)nrm + 1, sizeof *a->unb);
     a->unb_orig = calloc((size_t)nrm + 1, sizeof *a->unb_orig);
-    if (!a->unb || !a->unb_orig)
+    a->unb_lo = calloc((size_t)nrm + 1, sizeof *a->unb_lo);
+    a->unb_hi = calloc((size_t)nrm + 1, sizeof *a->unb_hi);
+    if (!a->unb || !a->unb_orig || !a->unb_lo || !a->unb_hi)
         a->oom = 1;
     for (int i = 0; i < scene->nobjects && !a->oom; i++)
         place_top(a, scene->objects[i]);
@@ -234,6 +280,8 @@ void rt_accel_free(RtAccel *a)
     free(a->unbounded);
     free(a->unb);
     free(a->unb_orig);
+    free(a->unb_lo);
+    free(a->unb_hi);
     rt_bvh_free(&a->bvh);
     rt_geom_ctx_free(a->geom);
     free(a);
@@ -279,6 +327,11 @@ static inline __attribute__((always_inline)) bool test_entry(Query *q, const Ent
     if (e->flags & q->skip)
         return false;
     V3 o = q->o, d = q->d;
+    if ((e->flags & ENTRY_BOXCUT) && !(q->skip & RG_NO_SHADOW)) {
+        ptrdiff_t k = e->o - q->a->unb;     /* added (H45): see place_top */
+        if (!ray_meets_box(o, d, q->tmin, q->a->unb_lo[k], q->a->unb_hi[k]))
+            return false;
+    }
     if (e->pxf) {
         if (e->pxf != q->xf_last) {
             q->xf_last = e->pxf;
@@ -382,8 +435,6 @@ static inline void query_init(Query *q, const RtAccel *a, const RtRay *ray, doub
     q->d = ray->d;
     q->tmin = tmin;
     q->skip = rt_skip_mask(flags);
-    if (!(q->skip & RG_NO_SHADOW))
-        q->skip |= ENTRY_SHADOW_ONLY;      /* added (H45): see place_top */
     q->found = false;
     q->best_pxf = NULL;
     q->tests = 0;

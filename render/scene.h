@@ -99,8 +99,10 @@ enum {
     RG_DOUBLE_ILLUMINATE = 1u << 6,
     RG_STURM        = 1u << 7,
     RG_HOLLOW_SET   = 1u << 8,   /* hollow was given explicitly (on or off) */
-    RG_UV_MAPPING   = 1u << 9    /* added 2026-12-14 (H17): object-level uv_mapping given: the
+    RG_UV_MAPPING   = 1u << 9,   /* added 2026-12-14 (H17): object-level uv_mapping given: the
                                   * textures given after it are uv-mapped (eval only) */
+    RG_CSG_CHILD    = 1u << 10   /* added 2026-12-20 (H42): set on a julia_fractal made a CSG
+                                  * child (POV-Ray then reports all its crossings, else the first) */
 };
 
 typedef struct RgObject RgObject;

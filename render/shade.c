@@ -665,8 +665,15 @@ RtRGB rt_shadow_texture(const RgTexture *tex, const RgInterior *in, const void *
         if (rt_pigment(ly->pigment, ipoint, &pctx, &pc))
             acc = rgb_mul(acc, rgb_add(rgb_scale(rgb_of(pc), pc.f), rgb1(pc.t)));
         if (in && in->caustics != 0.0) {
-            /* POV's fake caustics: the parsed value times 45 as an exponent */
-            double k = 1.0 + pow(fabs(v3_dot(rawn, dir)), in->caustics * 45.0);
+            /* POV's fake caustics: the parsed value times 45 as an exponent.
+             * changed 2026-12-20 (H44): with the layer's perturbed normal, as POV-Ray's
+             * ComputeShadowTexture does (it was the raw normal: interior/caustic2.pov) */
+            V3 ln = rawn;
+            if (ly->normal && ly->normal->pattern) {
+                RtPatCtx nctx = {1, rawn, ipoint, 1, dir, hit, 0.0, NULL, 0};
+                ln = rt_normal_perturb(ly->normal, ipoint, rawn, &nctx);
+            }
+            double k = 1.0 + pow(fabs(v3_dot(ln, dir)), in->caustics * 45.0);
             acc = rgb_scale(acc, k);
         }
     }

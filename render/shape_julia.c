@@ -1,6 +1,7 @@
 /* shape_julia.c — julia_fractal: 4-D quaternion/hypercomplex Julia sets cut by a 3-D slice,
  * marched along the ray as POV-Ray 3.7 does (distance estimate, bisection, its normals). */
 #include <stdlib.h>
+#include <string.h>
 #include "render/shape.h"
 #include "render/julia.h"
 
@@ -398,8 +399,14 @@ static bool member_step(const RgJulia *j, V3 p, V3 dir, double *step, Q4 *z)
 typedef struct March {
     const RgJulia *j;
     V3 o, d;        /* origin and unit direction (object space) */
-    Q4 *z;
+    Q4 *z;          /* the one orbit buffer of the whole march (POV-Ray's iteration stack) */
+    V3 *norms;      /* NULL, or where each hit's normal goes (taken from z as POV-Ray does) */
 } March;
+
+static bool slips(const RgJulia *j)
+{
+    return j->algebra == RG_JULIA_HYPERCOMPLEX && j->func >= RG_JF_EXP;
+}
 
 /* Crossings of the set's surface along the ray as POV-Ray 3.7 finds them: from the bounding
  * sphere's entry, steps of the estimate (at least 1/precision) until membership changes,
@@ -463,10 +470,17 @@ static int march(const March *m, double dmin, double dmax, double *hits, int max
                     return n;
             }
         }
-        if (!cur)                        /* entering: the hit is the first point inside */
+        if (!cur) {                      /* entering: the hit is the first point inside */
             a += dist;
-        if (a > dmin)
+            ip = v3_madd(ip, m->d, dist);
+        }
+        if (a > dmin) {
+            if (m->norms) {              /* the orbit of ip over what the march left in z */
+                member(j, ip, m->z);
+                m->norms[n] = orbit_normal(j, j->max_iter, m->z);
+            }
             hits[n++] = a;
+        }
         cur = next;
         step = step_next;
     }
@@ -474,6 +488,35 @@ static int march(const March *m, double dmin, double dmax, double *hits, int max
 }
 
 static const RgJulia *jl(const RgObject *o) { return o->u.julia.j; }
+
+/* With the hypercomplex functions POV-Ray's last point inside may be outside by its own
+ * (slipped) iteration test, and its normal then reads what earlier iterations of the march
+ * left in the stack. The march computes those normals; normal() finds them here by the exact
+ * hit point (per thread; a point not found gets the normal of its own orbit). */
+#define JL_CACHE 32
+typedef struct JlNorm { const RgObject *o; V3 p, n; } JlNorm;
+static _Thread_local JlNorm jl_cache[JL_CACHE];
+static _Thread_local unsigned jl_cache_next;
+
+static void cache_put(const RgObject *o, V3 p, V3 n)
+{
+    JlNorm *e = &jl_cache[jl_cache_next++ % JL_CACHE];
+    e->o = o;
+    e->p = p;
+    e->n = n;
+}
+
+static bool cache_get(const RgObject *o, V3 p, V3 *n)
+{
+    for (int i = 0; i < JL_CACHE; i++) {
+        const JlNorm *e = &jl_cache[i];
+        if (e->o == o && e->p.x == p.x && e->p.y == p.y && e->p.z == p.z) {
+            *n = e->n;
+            return true;
+        }
+    }
+    return false;
+}
 
 static int jl_find(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out, int max)
 {
@@ -486,7 +529,11 @@ static int jl_find(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, Rt
     orbit_init(&ob, j->max_iter);
     if (!ob.z)
         return 0;
-    March m = {j, ro, len2 == 1.0 ? rd : v3_scale(rd, 1.0 / len), ob.z};
+    V3 norms[RT_SH_MAX_ROOTS];
+    bool slip = slips(j);
+    if (slip)                            /* deterministic leftovers (POV-Ray: earlier rays') */
+        memset(ob.z, 0, sizeof(Q4) * (size_t)(j->max_iter + 1));
+    March m = {j, ro, len2 == 1.0 ? rd : v3_scale(rd, 1.0 / len), ob.z, slip ? norms : NULL};
     double hits[RT_SH_MAX_ROOTS];
     int n = march(&m, tmin * len, tmax * len, hits, max);
     orbit_free(&ob);
@@ -496,20 +543,22 @@ static int jl_find(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, Rt
         if (t > tmin && t < tmax) {
             out[k].t = t;
             out[k].sub = 0;
+            if (slip)
+                cache_put(o, v3_madd(ro, rd, t), norms[i]);
             k++;
         }
     }
     return k;
 }
 
+/* POV-Ray reports every crossing of a CSG child, but only the first crossing of any other
+ * julia_fractal: a ray leaving its surface (reflected, shadow) then meets only that exit,
+ * which the depth tolerance drops, and so never sees the set again. */
 static int jl_isect(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
 {
-    return jl_find(o, ro, rd, tmin, tmax, out, RT_SH_MAX_ROOTS);
-}
-
-static int jl_isect_any(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, RtRoot *out)
-{
-    return jl_find(o, ro, rd, tmin, tmax, out, 1);
+    if (o->flags & RG_CSG_CHILD)
+        return jl_find(o, ro, rd, tmin, tmax, out, RT_SH_MAX_ROOTS);
+    return jl_find(o, ro, rd, -HUGE_VAL, tmax, out, 1) == 1 && out[0].t > tmin ? 1 : 0;
 }
 
 /* The normal from the orbit of the hit point (the last point inside); if rounding put it
@@ -518,6 +567,9 @@ static V3 jl_normal(const RgObject *o, V3 p, int sub)
 {
     (void)sub;
     const RgJulia *j = jl(o);
+    V3 cn;
+    if (slips(j) && cache_get(o, p, &cn) && v3_dot(cn, cn) > 0.0 && isfinite(cn.x + cn.y + cn.z))
+        return cn;
     Orbit ob;
     orbit_init(&ob, j->max_iter);
     if (!ob.z)
@@ -553,4 +605,4 @@ static bool jl_bounds(const RgObject *o, V3 *lo, V3 *hi)
     return true;
 }
 
-const RtShapeOps rt_shape_julia = {jl_isect, jl_normal, jl_inside, jl_bounds, JL_TOL, jl_isect_any};
+const RtShapeOps rt_shape_julia = {jl_isect, jl_normal, jl_inside, jl_bounds, JL_TOL, NULL};

@@ -53,10 +53,9 @@ expect_status 2 "--povray missing"
 if grep -q "^cannot run '/nonexistent/povray': No such file or directory\$" err.txt; then ok; else
     bad "--povray missing: $(cat err.txt)"; fi
 
-# nothing is left in the temporary directory
-left=$(ls -d "${TMPDIR:-/tmp}"/prt-compare-* 2>/dev/null | wc -l)
-run compare sphere.pov +W16 +H12
-left2=$(ls -d "${TMPDIR:-/tmp}"/prt-compare-* 2>/dev/null | wc -l)
-if [ "$left" = "$left2" ]; then ok; else bad "compare left a temporary directory"; fi
+# nothing is left in the temporary directory (a private one: other tests run compare meanwhile)
+mkdir -p "$WORK/tmp"
+(TMPDIR=$WORK/tmp; export TMPDIR; run compare sphere.pov +W16 +H12)
+if [ -z "$(ls -A "$WORK/tmp")" ]; then ok; else bad "compare left a temporary directory: $(ls -A "$WORK/tmp")"; fi
 
 finish
