@@ -711,6 +711,8 @@ void bld_object_value(Ev *ev, const Ast *block, Value *out)
         o = shape(ev, block, &c);
     }
     modifiers(ev, &c, o, rg_kind_name(o->kind));
+    if (block->op == K_julia_fractal && o->kind == RG_JULIA)
+        o->flags &= ~RG_INVERSE;    /* H42: POV-Ray's fractal set-up, after the modifiers, undoes inverse */
     out->kind = V_OBJECT;
     out->n = 0;
     out->u.obj = o;

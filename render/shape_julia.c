@@ -274,9 +274,38 @@ static Q4 q_step(const RgJulia *j, Q4 a)
  * are then valid). */
 static int orbit(const RgJulia *j, Q4 *z)
 {
+    int n = j->max_iter;
+    double e2 = j->exit2;
+    const double *c = j->c;
+    if (j->algebra == RG_JULIA_QUATERNION && j->func == RG_JF_SQR) {    /* the hot cases, */
+        for (int i = 1; i <= n; i++) {                                  /* written out */
+            Q4 a = z[i - 1];
+            double d = a.y * a.y + a.z * a.z + a.w * a.w, x2 = a.x * a.x, x2a = 2.0 * a.x;
+            if (d + x2 > e2)
+                return i;
+            z[i].x = x2 - d + c[0];
+            z[i].y = x2a * a.y + c[1];
+            z[i].z = x2a * a.z + c[2];
+            z[i].w = x2a * a.w + c[3];
+        }
+        return 0;
+    }
+    if (j->algebra == RG_JULIA_HYPERCOMPLEX && (j->func == RG_JF_SQR || j->func == RG_JF_CUBE)) {
+        for (int i = 1; i <= n; i++) {
+            Q4 a = z[i - 1];
+            if (bail_norm2(j, a) > e2)
+                return i;
+            Q4 r = h_sqr(a);
+            z[i].x = r.x + c[0];
+            z[i].y = r.y + c[1];
+            z[i].z = r.z + c[2];
+            z[i].w = r.w + c[3];
+        }
+        return 0;
+    }
     Q4 prev = {0.0, 0.0, 0.0, 0.0};
-    for (int i = 1; i <= j->max_iter; i++) {
-        if (bail_norm2(j, z[i - 1]) > j->exit2)
+    for (int i = 1; i <= n; i++) {
+        if (bail_norm2(j, z[i - 1]) > e2)
             return i;
         z[i] = j->algebra == RG_JULIA_QUATERNION ? q_step(j, z[i - 1]) : h_step(j, z[i - 1], &prev);
     }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # julia_errors.sh — julia_fractal { }: the exact texts of its errors (missing or bad parameter,
 # a function quaternions do not take, a zero slice, a bad pwr, too many iterations), and the
-# clamps and defaults POV-Ray applies (max_iteration >= 1, precision >= 1) in --dump-graph.
+# clamps and defaults POV-Ray applies (max_iteration >= 1, precision >= 1) and its undoing of
+# inverse in the block, in --dump-graph.
 . "${srcdir:-.}/tests/cli/lib.sh"
 
 # scene ITEMS: writes s.pov with a julia_fractal whose items are ITEMS
@@ -50,4 +51,9 @@ scene '0.25 slice <0, 0, 3, 4>, 2'
 run --dump-graph s.pov
 if grep -q '^ *julia_fractal c <0.25, 0.25, 0.25, 0.25> quaternion sqr max_iteration 20 precision 20 slice <0, 0, 0.6, 0.8>, 2 radius2 2.25 exit2 2.25' out.txt; then ok; else
     bad "--dump-graph defaults: $(grep -i julia out.txt)"; fi
+# inverse inside the block is undone (POV-Ray's set-up after the modifiers); on a copy it holds
+printf 'julia_fractal { 0.1 inverse }\n#declare J = julia_fractal { 0.1 }\nobject { J inverse }\n' > s.pov
+run --dump-graph s.pov
+if [ "$(grep -c '^ *julia_fractal .* inverse$' out.txt)" = 1 ] && [ "$(grep -c '^ *julia_fractal' out.txt)" = 2 ]; then ok; else
+    bad "--dump-graph inverse: $(grep -i julia out.txt)"; fi
 finish
