@@ -101,6 +101,25 @@ static inline int rt_sphere_roots(V3 c, double r, V3 ro, V3 rd, double tmin, dou
     double a = v3_dot(rd, rd);
     if (a == 0.0)
         return 0;
+    if (fabs(a - 1.0) < 1e-12) {
+        /* added (H45): a unit ray gets POV-Ray's own arithmetic (spheres.cpp Sphere::Intersect:
+         * half chord squared = R2 - |C - O|2 + tca2, both roots when it exceeds EPSILON), so
+         * hit points that land on a pattern's boundary (onion on a sphere of radius 1:
+         * cantelop.pov) fall on POV-Ray's side of it */
+        V3 otc = v3_sub(c, ro);
+        double oc2 = v3_dot(otc, otc), tca = v3_dot(otc, rd), r2 = r * r;
+        if (oc2 >= r2 && tca < TOL_EPSILON)
+            return 0;
+        double hh = r2 - oc2 + tca * tca;
+        if (!(hh > TOL_EPSILON))
+            return 0;
+        double hc = sqrt(hh);
+        int m = 0;
+        double u0 = tca - hc, u1 = tca + hc;
+        if (u0 > tmin && u0 < tmax) t[m++] = u0;
+        if (u1 > tmin && u1 < tmax) t[m++] = u1;
+        return m;
+    }
     double tc = -v3_dot(oc, rd) / a;              /* closest approach */
     V3 pc = v3_madd(oc, rd, tc);                  /* no cancellation: measured at closest point */
     double h2 = (r * r - v3_dot(pc, pc)) / a;
