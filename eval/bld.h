@@ -180,11 +180,9 @@ void bld_resolve_camera(const BldCamera *in, RgCamera *out);
 
 /* ---- bld_fog.c (added 2026-12-20, H31) ---- */
 void bld_fog(Ev *ev, const Ast *block);     /* fog {} at top level: appended to scene->fogs */
-void bld_fog_finish(Ev *ev);                /* end of parsing: which objects stop fog */
 
 /* ---- bld_rainbow.c (added 2026-12-20, H44) ---- */
 void bld_rainbow(Ev *ev, const Ast *block);     /* rainbow {} at top level: scene->rainbows */
-void bld_rainbow_finish(Ev *ev);                /* end of parsing: which objects hide them */
 
 /* ---- helpers (bld_scene.c) ---- */
 void *bld_alloc(Ev *ev, size_t n);

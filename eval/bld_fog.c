@@ -1,6 +1,4 @@
 /* bld_fog.c — the fog builder: fog { } blocks (top level and #declare'd) into the scene's RgFog list, POV-Ray 3.7's Parse_Fog rules. */
-#include <stdint.h>
-#include <stdlib.h>
 #include <string.h>
 #include "eval/bld.h"
 #include "render/fog.h"
@@ -114,49 +112,3 @@ void bld_fog(Ev *ev, const Ast *block)
     s->fogs = nf;
 }
 
-/* ---- the objects that stop fog ------------------------------------------------------------- */
-
-typedef struct Ids { const void **v; int n, cap; Ev *ev; } Ids;
-
-static void add_id(Ids *s, const void *id)
-{
-    if (s->n == s->cap) {
-        int cap = s->cap ? s->cap * 2 : 16;
-        const void **v = bld_alloc(s->ev, sizeof *v * (size_t)cap);
-        if (s->n) memcpy(v, s->v, sizeof *v * (size_t)s->n);
-        s->v = v;
-        s->cap = cap;
-    }
-    s->v[s->n++] = id;
-}
-
-/* The interior identities a ray can carry (render/trace.c rt_interiors_for: the interior, or
- * the object itself when it has none) of every object that is not hollow. */
-static void solid_ids(const RgObject *o, Ids *s)
-{
-    if (!(o->flags & RG_HOLLOW))
-        add_id(s, o->interior ? (const void *)o->interior : (const void *)o);
-    for (int i = 0; i < o->nkids; i++)
-        solid_ids(o->kids[i], s);
-}
-
-static int cmp_ptr(const void *a, const void *b)
-{
-    uintptr_t x = (uintptr_t)*(const void *const *)a, y = (uintptr_t)*(const void *const *)b;
-    return x < y ? -1 : x > y;
-}
-
-void bld_fog_finish(Ev *ev)
-{
-    RgScene *s = ev->scene;
-    if (s->nfogs == 0) return;
-    Ids ids = {NULL, 0, 0, ev};
-    for (int i = 0; i < s->nobjects; i++)
-        solid_ids(s->objects[i], &ids);
-    if (ids.n) qsort(ids.v, (size_t)ids.n, sizeof *ids.v, cmp_ptr);
-    for (int i = 0; i < s->nfogs; i++) {
-        struct RgFog *f = (struct RgFog *)s->fogs[i];
-        f->solid_ids = ids.n ? ids.v : NULL;
-        f->nsolid = ids.n;
-    }
-}

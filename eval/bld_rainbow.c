@@ -1,7 +1,5 @@
 /* bld_rainbow.c — the rainbow builder: rainbow { } blocks (top level and #declare'd) into the scene's RgRainbow list, POV-Ray 3.7's Parse_Rainbow rules. */
 #include <math.h>
-#include <stdint.h>
-#include <stdlib.h>
 #include <string.h>
 #include "eval/bld.h"
 #include "render/rainbow.h"
@@ -135,49 +133,3 @@ void bld_rainbow(Ev *ev, const Ast *block)
     s->rainbows = nr;
 }
 
-/* ---- the objects that hide rainbows --------------------------------------------------------- */
-
-typedef struct Ids { const void **v; int n, cap; Ev *ev; } Ids;
-
-static void add_id(Ids *s, const void *id)
-{
-    if (s->n == s->cap) {
-        int cap = s->cap ? s->cap * 2 : 16;
-        const void **v = bld_alloc(s->ev, sizeof *v * (size_t)cap);
-        if (s->n) memcpy(v, s->v, sizeof *v * (size_t)s->n);
-        s->v = v;
-        s->cap = cap;
-    }
-    s->v[s->n++] = id;
-}
-
-/* The interior identities a ray can carry (render/trace.c rt_interiors_for) of every object
- * that is not hollow: POV-Ray draws a rainbow only on rays in no such object. */
-static void solid_ids(const RgObject *o, Ids *s)
-{
-    if (!(o->flags & RG_HOLLOW))
-        add_id(s, o->interior ? (const void *)o->interior : (const void *)o);
-    for (int i = 0; i < o->nkids; i++)
-        solid_ids(o->kids[i], s);
-}
-
-static int cmp_ptr(const void *a, const void *b)
-{
-    uintptr_t x = (uintptr_t)*(const void *const *)a, y = (uintptr_t)*(const void *const *)b;
-    return x < y ? -1 : x > y;
-}
-
-void bld_rainbow_finish(Ev *ev)
-{
-    RgScene *s = ev->scene;
-    if (s->nrainbows == 0) return;
-    Ids ids = {NULL, 0, 0, ev};
-    for (int i = 0; i < s->nobjects; i++)
-        solid_ids(s->objects[i], &ids);
-    if (ids.n) qsort(ids.v, (size_t)ids.n, sizeof *ids.v, cmp_ptr);
-    for (int i = 0; i < s->nrainbows; i++) {
-        struct RgRainbow *r = (struct RgRainbow *)s->rainbows[i];
-        r->solid_ids = ids.n ? ids.v : NULL;
-        r->nsolid = ids.n;
-    }
-}

@@ -2,6 +2,7 @@
 /* The entry points: bld_init, bld_toplevel, bld_block_value, bld_finish; cameras follow the
  * POV-Ray 3.7 rules. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "eval/bld.h"
 
@@ -768,9 +769,48 @@ void bld_block_value(Ev *ev, const Ast *block, Value *out)
     }
 }
 
+/* ---- the solid objects that fog and rainbows skip ------------------------------------------ */
+
+typedef struct Ids { const void **v; int n, cap; Ev *ev; } Ids;
+
+static void add_id(Ids *s, const void *id)
+{
+    if (s->n == s->cap) {
+        int cap = s->cap ? s->cap * 2 : 16;
+        const void **v = bld_alloc(s->ev, sizeof *v * (size_t)cap);
+        if (s->n) memcpy(v, s->v, sizeof *v * (size_t)s->n);
+        s->v = v;
+        s->cap = cap;
+    }
+    s->v[s->n++] = id;
+}
+
+/* The interior identities a ray can carry (render/trace.c rt_interiors_for: the interior, or
+ * the object itself when it has none) of o and its children that are not hollow. */
+static void solid_ids(const RgObject *o, Ids *s)
+{
+    if (!(o->flags & RG_HOLLOW))
+        add_id(s, o->interior ? (const void *)o->interior : (const void *)o);
+    for (int i = 0; i < o->nkids; i++)
+        solid_ids(o->kids[i], s);
+}
+
+static int cmp_ptr(const void *a, const void *b)
+{
+    uintptr_t x = (uintptr_t)*(const void *const *)a, y = (uintptr_t)*(const void *const *)b;
+    return x < y ? -1 : x > y;
+}
+
 void bld_finish(Ev *ev)
 {
-    bld_resolve_camera(&ev->bld->cam, &ev->scene->camera);
-    bld_fog_finish(ev);     /* eval/bld_fog.c */
-    bld_rainbow_finish(ev); /* eval/bld_rainbow.c (H44) */
+    RgScene *s = ev->scene;
+    bld_resolve_camera(&ev->bld->cam, &s->camera);
+    if (s->nfogs == 0 && s->nrainbows == 0)
+        return;
+    Ids ids = {NULL, 0, 0, ev};
+    for (int i = 0; i < s->nobjects; i++)
+        solid_ids(s->objects[i], &ids);
+    if (ids.n) qsort(ids.v, (size_t)ids.n, sizeof *ids.v, cmp_ptr);
+    s->solid_ids = ids.n ? ids.v : NULL;
+    s->nsolid = ids.n;
 }

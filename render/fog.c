@@ -69,18 +69,3 @@ void rt_fog_apply(const struct RgFog *const *fogs, int nfogs, int gen, V3 o, V3 
         rgb[k] = col_sum[k] + att_sum[k] * rgb[k];
     *transm *= 0.297 * att_sum[0] + 0.589 * att_sum[1] + 0.114 * att_sum[2];
 }
-
-int rt_fog_is_solid(const struct RgFog *f, const void *id)
-{
-    int lo = 0, hi = f->nsolid - 1;
-    while (lo <= hi) {
-        int mid = (lo + hi) / 2;
-        if (f->solid_ids[mid] == id)
-            return 1;
-        if ((uintptr_t)f->solid_ids[mid] < (uintptr_t)id)
-            lo = mid + 1;
-        else
-            hi = mid - 1;
-    }
-    return 0;
-}

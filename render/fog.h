@@ -24,11 +24,6 @@ struct RgFog {
     int turb_on;            /* turbulence, octaves, omega or lambda was given */
     RtTurb turb;            /* POV's TURB defaults: <0,0,0>, 6, 0.5, 2 */
     double turb_depth;      /* 0.5 */
-    /* The identities (RtInteriors ids, render/trace.h) of the scene's objects that are not
-     * hollow: a ray inside one of them gets no fog (POV-Ray's hollow-ray rule). Shared by all
-     * the fogs of a scene; sorted; NULL when there are none. */
-    const void *const *solid_ids;
-    int nsolid;
 };
 
 /* All the fogs of a scene applied to the light coming back along a ray (origin o, unit
@@ -37,8 +32,5 @@ struct RgFog {
  * ray's light is only attenuated (shadow != 0: the fog adds no colour of its own). */
 void rt_fog_apply(const struct RgFog *const *fogs, int nfogs, int noise_generator,
                   V3 o, V3 d, double depth, int shadow, double rgb[3], double *transm);
-
-/* Whether an id (see solid_ids) belongs to an object that is not hollow. */
-int rt_fog_is_solid(const struct RgFog *f, const void *id);
 
 #endif

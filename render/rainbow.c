@@ -83,18 +83,3 @@ void rt_rainbow_apply(const struct RgRainbow *const *rbs, int n, V3 d, double de
         rgb[j] = sum[j] / used;
     *transm *= tsum;
 }
-
-int rt_rainbow_is_solid(const struct RgRainbow *r, const void *id)
-{
-    int lo = 0, hi = r->nsolid - 1;
-    while (lo <= hi) {
-        int mid = (lo + hi) / 2;
-        if (r->solid_ids[mid] == id)
-            return 1;
-        if ((uintptr_t)r->solid_ids[mid] < (uintptr_t)id)
-            lo = mid + 1;
-        else
-            hi = mid - 1;
-    }
-    return 0;
-}

@@ -17,10 +17,6 @@ struct RgRainbow {
     double falloff_angle;   /* half of falloff_angle, in radians (POV default 180) */
     double falloff_width;   /* arc_angle - falloff_angle: the fading band, 0 for none */
     RtBlendMap cmap;        /* colour_map; n == 0: the rainbow has none (no effect) */
-    /* The identities (RtInteriors ids, render/trace.h) of the scene's objects that are not
-     * hollow: a ray inside one of them sees no rainbow. Shared by all rainbows; sorted. */
-    const void *const *solid_ids;
-    int nsolid;
 };
 
 /* POV's MAX_DISTANCE, a rainbow's default distance */
@@ -33,8 +29,5 @@ struct RgRainbow {
  * render is the same for any thread count (but not POV-Ray's noise, pixel for pixel). */
 void rt_rainbow_apply(const struct RgRainbow *const *rbs, int n, V3 d, double depth,
                       double rgb[3], double *transm);
-
-/* Whether an id (see solid_ids) belongs to an object that is not hollow. */
-int rt_rainbow_is_solid(const struct RgRainbow *r, const void *id);
 
 #endif

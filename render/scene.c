@@ -1,4 +1,4 @@
-/* scene.c — the render graph's one table of object-kind names (messages, dumps, REPL, signatures). */
+/* scene.c — render-graph helpers: the one table of object-kind names, the solid-interior lookup. */
 #include "render/scene.h"
 
 const char *rg_kind_name(RgKind k)
@@ -16,4 +16,19 @@ const char *rg_kind_name(RgKind k)
         [RG_JULIA] = "julia_fractal",       /* H42 */
     };
     return (unsigned)k < RG__KIND_COUNT && names[k] ? names[k] : "object";
+}
+
+bool rg_scene_is_solid(const RgScene *s, const void *id)
+{
+    int lo = 0, hi = s->nsolid - 1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (s->solid_ids[mid] == id)
+            return true;
+        if ((uintptr_t)s->solid_ids[mid] < (uintptr_t)id)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return false;
 }

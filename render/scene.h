@@ -2,6 +2,7 @@
 #ifndef PRT_SCENE_H
 #define PRT_SCENE_H
 
+#include <stdbool.h>
 #include <stdint.h>
 #include "lexer/source.h"
 #include "render/vec.h"
@@ -237,6 +238,15 @@ typedef struct RgScene {
     /* added 2026-12-20 (H44): rainbows in source order (render/rainbow.c owns struct RgRainbow), or NULL */
     const struct RgRainbow *const *rainbows;
     int nrainbows;
+    /* added 2026-12-20: the interior identities (RtInteriors ids, render/trace.h: the interior,
+     * or the object itself when it has none) of the scene's objects that are not hollow, sorted;
+     * built by eval only when the scene has fog or a rainbow (POV-Ray applies neither on a ray
+     * inside such an object). rt_scene_is_solid (render/scene.c) looks one up. */
+    const void *const *solid_ids;
+    int nsolid;
 } RgScene;
+
+/* Whether interior identity id is in s->solid_ids (render/scene.c). */
+bool rg_scene_is_solid(const RgScene *s, const void *id);
 
 #endif

@@ -151,7 +151,7 @@ static void texture_colour(RtThread *t, RtTRay *ray, const RtHit *h, double weig
 static bool fog_hollow(const RgScene *s, const RtInteriors *ins)
 {
     for (int i = 0; i < ins->n; i++)
-        if (rt_fog_is_solid(s->fogs[0], ins->id[i]))
+        if (rg_scene_is_solid(s, ins->id[i]))
             return false;
     return true;
 }
@@ -172,7 +172,7 @@ static void rainbow(const RtCtx *c, const RtTRay *ray, double depth, RtSample *o
 {
     const RgScene *s = c->scene;
     for (int i = 0; i < ray->ins.n; i++)
-        if (rt_rainbow_is_solid(s->rainbows[0], ray->ins.id[i]))
+        if (rg_scene_is_solid(s, ray->ins.id[i]))
             return;
     double col[3] = {out->c.r, out->c.g, out->c.b};
     rt_rainbow_apply(s->rainbows, s->nrainbows, ray->r.d, depth, col, &out->t);

@@ -611,7 +611,8 @@ static void test_options_default(void **state)
 static void test_camera_pixel_centres(void **state)
 {
     (void)state;
-    RgCamera cam = {RG_CAM_ORTHOGRAPHIC, {0, 0, -10}, {0, 0, 1}, {8, 0, 0}, {0, 6, 0}};
+    RgCamera cam = {.kind = RG_CAM_ORTHOGRAPHIC, .location = {0, 0, -10}, .direction = {0, 0, 1},
+                    .right = {8, 0, 0}, .up = {0, 6, 0}};
     RtRay r;
     /* 8x6 image over 8x6 units: pixel (4,2) has its centre at world (0.5, 0.5) */
     rt_camera_ray(&cam, 8, 6, 4.5, 2.5, &r);
