@@ -111,7 +111,9 @@ static inline int rt_sphere_roots(V3 c, double r, V3 ro, V3 rd, double tmin, dou
         if (oc2 >= r2 && tca < TOL_EPSILON)
             return 0;
         double hh = r2 - oc2 + tca * tca;
-        if (!(hh > TOL_EPSILON))
+        /* POV-Ray's threshold is EPSILON itself; scaled down for spheres smaller than 1, which
+         * it would never hit (r2 <= EPSILON: tests/geom_test tiny spheres) */
+        if (!(hh > TOL_EPSILON * (r2 < 1.0 ? r2 : 1.0)))
             return 0;
         double hc = sqrt(hh);
         int m = 0;
