@@ -72,19 +72,9 @@ static int lathe_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax,
                    bool any)
 {
     const RgSweep *s = o->u.sweep.s;
-    double len = v3_len(rd);
-    if (len == 0.0 || s->nseg <= 0)
-        return 0;
-    V3 D = v3_scale(rd, 1.0 / len), P = ro;
-    double R2 = s->hi[0], H1 = s->lo[1], H2 = s->hi[1];
-    if ((D.y >= 0.0 && P.y > H2) || (D.y <= 0.0 && P.y < H1)
-        || (D.x >= 0.0 && P.x > R2) || (D.x <= 0.0 && P.x < -R2))
-        return 0;
-    double r = D.x * D.x + D.z * D.z;
-    double r0 = fabs(P.x * D.z - P.z * D.x);
-    if (r > 0.0)
-        r0 /= sqrt(r);
-    if (r0 > R2)
+    V3 D, P = ro;
+    double len, r;
+    if (!rt_revolution_reaches(s, ro, rd, &D, &len, &r))
         return 0;
     double m = D.x * P.x + D.z * P.z, pp = P.x * P.x + P.z * P.z, Dy2 = D.y * D.y;
     bool flat = fabs(D.y) <= LA_EPSILON;

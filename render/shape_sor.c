@@ -55,20 +55,11 @@ static int sor_hits(const RgObject *o, V3 ro, V3 rd, double tmin, double tmax, R
                    bool any)
 {
     const RgSweep *s = o->u.sweep.s;
-    double len = v3_len(rd);
-    if (len == 0.0 || s->nseg <= 0)
+    V3 D, P = ro;
+    double len, a;
+    if (!rt_revolution_reaches(s, ro, rd, &D, &len, &a))
         return 0;
-    V3 D = v3_scale(rd, 1.0 / len), P = ro;
-    double R2 = s->hi[0], H1 = s->lo[1], H2 = s->hi[1];
-    if ((D.y >= 0.0 && P.y > H2) || (D.y <= 0.0 && P.y < H1)
-        || (D.x >= 0.0 && P.x > R2) || (D.x <= 0.0 && P.x < -R2))
-        return 0;
-    double a = D.x * D.x + D.z * D.z;
-    double r0 = fabs(P.x * D.z - P.z * D.x);
-    if (a > 0.0)
-        r0 /= sqrt(a);
-    if (r0 > R2)
-        return 0;
+    double H1 = s->lo[1], H2 = s->hi[1];
     int n = 0;
     if (!(o->flags & RG_OPEN) && fabs(D.y) > SO_EPSILON) {
         const double hy[2] = {H1, H2}, hr2[2] = {s->base_r2, s->cap_r2};

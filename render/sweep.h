@@ -1,7 +1,12 @@
 /* sweep.h — the shared data of the sweep shapes (prism: render/shape_prism.c, H34; lathe and
- * sor: H35): a 2-D outline made of cubic segments, with the sweep parameters. */
+ * sor: H35): a 2-D outline made of cubic segments, with the sweep parameters; the lathe/sor
+ * ray pre-test. */
 #ifndef PRT_SWEEP_H
 #define PRT_SWEEP_H
+
+#include <math.h>
+#include <stdbool.h>
+#include "render/vec.h"
 
 typedef enum RgSplineType {
     RG_SPLINE_LINEAR, RG_SPLINE_QUADRATIC, RG_SPLINE_CUBIC, RG_SPLINE_BEZIER
@@ -39,5 +44,29 @@ typedef struct RgSweep {
      * discs (0: none). Lathe uses the fields above only ((u, v) = (radius, y)). */
     double base_r2, cap_r2;
 } RgSweep;
+
+/* Lathe and sor (both turn the outline about y): the unit direction *D of rd and its length
+ * *len, and whether the ray can meet the bounding cylinder |xz| <= hi[0], lo[1] <= y <= hi[1]
+ * at all (POV-Ray's quick rejections: moving away from a side of the box, or passing farther
+ * from the axis than the largest radius). *dxz2 is D.x^2 + D.z^2. */
+static inline bool rt_revolution_reaches(const RgSweep *s, V3 ro, V3 rd, V3 *D, double *len,
+                                         double *dxz2)
+{
+    *len = v3_len(rd);
+    if (*len == 0.0 || s->nseg <= 0)
+        return false;
+    V3 d = v3_scale(rd, 1.0 / *len);
+    double R2 = s->hi[0], H1 = s->lo[1], H2 = s->hi[1];
+    if ((d.y >= 0.0 && ro.y > H2) || (d.y <= 0.0 && ro.y < H1)
+        || (d.x >= 0.0 && ro.x > R2) || (d.x <= 0.0 && ro.x < -R2))
+        return false;
+    double a = d.x * d.x + d.z * d.z;
+    double r0 = fabs(ro.x * d.z - ro.z * d.x);
+    if (a > 0.0)
+        r0 /= sqrt(a);
+    *D = d;
+    *dxz2 = a;
+    return !(r0 > R2);
+}
 
 #endif
