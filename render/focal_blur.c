@@ -276,19 +276,7 @@ static int lens_ray(RtThread *t, const RtFocalBlur *fb, double x, double y, int 
      * for the angular types; here sx, sy for every type) */
     if (fb->normal && fb->normal->pattern)
         ray.r.d = rt_normal_perturb(fb->normal, v3(sx, sy, 0.0), ray.r.d, NULL);
-    ray.kind = RT_KIND_PRIMARY;
-    ray.hist = 0;
-    ray.alpha_bg = c->opt->alpha;
-    ray.ins.n = 0;
-    ray.path = 0.0;
-    for (int i = 0; i < c->ncam_interiors; i++)
-        rt_interiors_push(&ray.ins, c->cam_interior_ids[i], c->cam_interiors[i]);
-    uint64_t key = ((uint64_t)(uint32_t)(int32_t)floor(x * 4096.0) << 32) ^
-                   (uint32_t)(int32_t)floor(y * 4096.0);
-    t->rng = rt_hash64(key ^ 0x5bd1e995u ^ ((uint64_t)k << 20));
-    t->level = 0;
-    t->camera_rays++;
-    rt_trace_ray(t, &ray, 1.0, false, out);
+    rt_trace_primary(t, &ray, x, y, (uint64_t)k << 20, out);
     return 1;
 }
 

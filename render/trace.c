@@ -235,17 +235,23 @@ void rt_trace_sample(RtThread *t, double px, double py, RtSample *out)
         out->t = 1.0;
         return;
     }
-    ray.kind = RT_KIND_PRIMARY;
-    ray.hist = 0;
-    ray.alpha_bg = c->opt->alpha;
-    ray.ins.n = 0;
-    ray.path = 0.0;
+    rt_trace_primary(t, &ray, px, py, 0, out);
+}
+
+void rt_trace_primary(RtThread *t, RtTRay *ray, double px, double py, uint64_t salt, RtSample *out)
+{
+    const RtCtx *c = t->c;
+    ray->kind = RT_KIND_PRIMARY;
+    ray->hist = 0;
+    ray->alpha_bg = c->opt->alpha;
+    ray->ins.n = 0;
+    ray->path = 0.0;
     for (int i = 0; i < c->ncam_interiors; i++)
-        rt_interiors_push(&ray.ins, c->cam_interior_ids[i], c->cam_interiors[i]);
+        rt_interiors_push(&ray->ins, c->cam_interior_ids[i], c->cam_interiors[i]);
     /* crand draws from a stream that depends only on where the sample is */
     uint64_t key = ((uint64_t)(uint32_t)(int32_t)floor(px * 4096.0) << 32) ^ (uint32_t)(int32_t)floor(py * 4096.0);
-    t->rng = rt_hash64(key ^ 0x5bd1e995u);
+    t->rng = rt_hash64(key ^ 0x5bd1e995u ^ salt);
     t->level = 0;
     t->camera_rays++;
-    rt_trace_ray(t, &ray, 1.0, false, out);
+    rt_trace_ray(t, ray, 1.0, false, out);
 }

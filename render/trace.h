@@ -139,6 +139,11 @@ bool rt_interiors_remove(RtInteriors *s, const void *id);
 void rt_interiors_push(RtInteriors *s, const void *id, const RgInterior *in);
 /* traces a pixel sample (one camera ray) */
 void rt_trace_sample(RtThread *t, double px, double py, RtSample *out);
+/* Traces camera ray `ray` (ray->r set) for the sample at image point (px, py): the primary-ray
+ * state (kind, the camera's interiors, the alpha rule), the thread's crand stream seeded from
+ * where the sample is (and salt, 0 for the plain sample; focal blur salts each lens ray), the
+ * camera-ray count. Shared by rt_trace_sample and focal blur. */
+void rt_trace_primary(RtThread *t, RtTRay *ray, double px, double py, uint64_t salt, RtSample *out);
 /* added 2026-12-20 (H31): the fog over one segment of a shadow ray (length len from o along
  * dir, the ray inside the interiors ins) for a light with media_attenuation on, as POV-Ray's
  * ComputeShadowMedia does: col attenuated (no fog colour added); col itself otherwise. For
