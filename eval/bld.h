@@ -185,6 +185,11 @@ void bld_fog(Ev *ev, const Ast *block);     /* fog {} at top level: appended to 
 void bld_rainbow(Ev *ev, const Ast *block);     /* rainbow {} at top level: scene->rainbows */
 
 /* ---- helpers (bld_scene.c) ---- */
+/* A block that may start with an identifier declared as the same kind of block (kw: K_fog in
+ * `fog { F ... }`, K_rainbow): that declared block, consumed from c, or NULL when the block
+ * starts otherwise (a number, vector or colour stays for the items). Any other identifier is
+ * "expected a <kw> identifier, not <kind>"; more than 32 levels "... nested too deeply". */
+const Ast *bld_inherited_block(Ev *ev, EvCursor *c, int kw, int depth);
 void *bld_alloc(Ev *ev, size_t n);
 /* "unexpected 'foo' in sphere" style error for any item. */
 _Noreturn void bld_unexpected(Ev *ev, const Ast *it, const char *where);

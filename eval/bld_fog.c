@@ -24,18 +24,9 @@ static void fog_items(Ev *ev, const Ast *block, struct RgFog *f, int depth)
 {
     EvCursor c;
     ev_cursor_init(ev, &c, block);
-    const Ast *p = ev_peek(ev, &c);
-    if (p && (p->kind == A_IDENT || p->kind == A_INDEX)) {
-        Value v;
-        ev_eval(ev, p, &v);
-        if (v.kind == V_BUILDER && v.n == K_fog) {       /* fog { FOG_IDENT ... } */
-            ev_next(ev, &c);
-            if (depth > 32) ev_error(ev, p->span, "fog identifiers nested too deeply");
-            fog_items(ev, (const Ast *)v.u.p, f, depth + 1);
-        } else if (v.kind != V_FLOAT && v.kind != V_VECTOR && v.kind != V_COLOR) {
-            ev_error(ev, p->span, "expected a fog identifier, not %s", ev_kind_name(v.kind));
-        }
-    }
+    const Ast *base = bld_inherited_block(ev, &c, K_fog, depth);     /* fog { FOG_IDENT ... } */
+    if (base)
+        fog_items(ev, base, f, depth + 1);
     const Ast *it;
     Xform xf;
     while ((it = ev_peek(ev, &c))) {

@@ -72,18 +72,11 @@ static void rainbow_block(Ev *ev, const Ast *block, struct RgRainbow *r, int dep
     EvCursor c;
     ev_cursor_init(ev, &c, block);
     const Ast *p = ev_peek(ev, &c);
-    if (p && (p->kind == A_IDENT || p->kind == A_INDEX)) {
-        Value v;
-        ev_eval(ev, p, &v);
-        if (v.kind == V_BUILDER && v.n == K_rainbow) {   /* rainbow { RAINBOW_IDENT ... } */
-            ev_next(ev, &c);
-            if (depth > 32) ev_error(ev, p->span, "rainbow identifiers nested too deeply");
-            rainbow_block(ev, (const Ast *)v.u.p, r, depth + 1);
-            ev_warning(ev, p->span, "POV-Ray 3.7 converts a rainbow identifier's angle and width "
-                       "to radians once more: this rainbow is drawn as POV-Ray draws it (barely)");
-        } else if (v.kind != V_FLOAT && v.kind != V_VECTOR && v.kind != V_COLOR) {
-            ev_error(ev, p->span, "expected a rainbow identifier, not %s", ev_kind_name(v.kind));
-        }
+    const Ast *base = bld_inherited_block(ev, &c, K_rainbow, depth);  /* rainbow { RAINBOW_IDENT ... } */
+    if (base) {
+        rainbow_block(ev, base, r, depth + 1);
+        ev_warning(ev, p->span, "POV-Ray 3.7 converts a rainbow identifier's angle and width "
+                   "to radians once more: this rainbow is drawn as POV-Ray draws it (barely)");
     }
     int arc_given = 0, falloff_given = 0;
     const Ast *it;

@@ -769,6 +769,23 @@ void bld_block_value(Ev *ev, const Ast *block, Value *out)
     }
 }
 
+const Ast *bld_inherited_block(Ev *ev, EvCursor *c, int kw, int depth)
+{
+    const Ast *p = ev_peek(ev, c);
+    if (!p || (p->kind != A_IDENT && p->kind != A_INDEX))
+        return NULL;
+    Value v;
+    ev_eval(ev, p, &v);
+    if (v.kind == V_BUILDER && v.n == kw) {
+        ev_next(ev, c);
+        if (depth > 32) ev_error(ev, p->span, "%s identifiers nested too deeply", kw_name(kw));
+        return (const Ast *)v.u.p;
+    }
+    if (v.kind != V_FLOAT && v.kind != V_VECTOR && v.kind != V_COLOR)
+        ev_error(ev, p->span, "expected a %s identifier, not %s", kw_name(kw), ev_kind_name(v.kind));
+    return NULL;
+}
+
 /* ---- the solid objects that fog and rainbows skip ------------------------------------------ */
 
 typedef struct Ids { const void **v; int n, cap; Ev *ev; } Ids;
