@@ -9,37 +9,8 @@ hdr='camera { location <1.5,1.5,-5> look_at <1.5,1.5,0> } light_source { <1,4,-3
 P15='<0,0,0>,<1,0,0>,<2,0,0>,<3,0,0>,<0,1,0>,<1,1,0>,<2,1,0>,<3,1,0>,<0,2,0>,<1,2,0>,<2,2,0>,<3,2,0>,<0,3,0>,<1,3,0>,<2,3,0>'
 P16="$P15,<3,3,0>"
 
-# scene NAME BODY: NAME.pov is the header line, then BODY on line 2
-scene() { printf '%s\n%s\n' "$hdr" "$2" >"$1.pov"; }
-
-# expect_line TEXT DESC: one line of stderr is exactly TEXT
-expect_line() {
-    if grep -qxF -- "$1" err.txt; then ok; else
-        bad "$2: no line '$1' in:"; sed 's/^/    /' err.txt; fi
-}
-
-# fails NAME 'message' BODY: exit status 1 with that located error (and no image)
-fails() {
-    scene "$1" "$3"
-    run "$1.pov" +W8 +H6 -q -o "$1.png"
-    expect_status 1 "$1"
-    expect_line "$1.pov:$2" "$1"
-    expect_no_file "$1.png" "$1"
-}
-
-# renders NAME 'warning or empty' BODY: exit status 0, an image, and the warning if given
-renders() {
-    scene "$1" "$3"
-    run "$1.pov" +W8 +H6 -o "$1.png"
-    expect_status 0 "$1"
-    expect_file "$1.png" "$1"
-    if [ -n "$2" ]; then expect_line "$1.pov:$2" "$1"
-    elif grep -q 'warning' err.txt; then bad "$1: unexpected warning: $(grep warning err.txt)"
-    else ok; fi
-}
-
 # ---- the whole text of one error (message, source line, carets) ----
-scene notype "bicubic_patch { u_steps 2 $P16 }"
+hdr_scene notype "bicubic_patch { u_steps 2 $P16 }"
 run notype.pov +W8 +H6 -q -o notype.png
 expect_status 1 notype
 want="notype.pov:2:1: error: bicubic_patch needs a type (type 0 or type 1)
@@ -95,7 +66,7 @@ renders line '' \
 renders default_steps '' "bicubic_patch { type 0 $P16 pigment { rgb 1 } }"
 
 # ---- --dump-graph shows the parameters and the number of flat pieces ----
-scene dump "bicubic_patch { type 1 flatness 0.25 u_steps 2 v_steps 3 $P16 }"
+hdr_scene dump "bicubic_patch { type 1 flatness 0.25 u_steps 2 v_steps 3 $P16 }"
 run --dump-graph dump.pov
 if grep -q '^ *bicubic_patch type 1 flatness 0.25 u_steps 2 v_steps 3 pieces 1 <0, 0, 0>' out.txt; then ok; else
     bad "--dump-graph: $(grep -i bicubic out.txt)"; fi

@@ -5,42 +5,27 @@
 # fisheye corners (no camera ray) through --trace-pixel and a render with +UA.
 . "${srcdir:-.}/tests/cli/lib.sh"
 
-# scene_error NAME 'scene text' 'exact error line': exit 1, that first line, nothing rendered
-scene_error() {
-    printf '%s\nsphere { 0, 1 }\n' "$2" > "$1.pov"
-    run "$1.pov" +W16 +H12 -o "$1.png"
-    expect_status 1 "$1"
-    if [ "$(head -n 1 err.txt)" = "$3" ]; then ok; else
-        bad "$1: first line differs"
-        echo "  expected: $3"
-        echo "  got:      $(head -n 1 err.txt)"
-    fi
-    if [ "$(tail -n 1 err.txt)" = "prt: 1 error(s), nothing rendered" ]; then ok; else
-        bad "$1: last line '$(tail -n 1 err.txt)'"; fi
-    expect_no_file "$1.png" "$1"
-}
-
-scene_error cyl5 'camera { cylinder 5 }' \
+first_line_error cyl5 'camera { cylinder 5 }' \
     'cyl5.pov:1:19: error: cylinder camera type must be 1, 2, 3 or 4'
-scene_error cyl0 'camera { cylinder 0.5 location 0 }' \
+first_line_error cyl0 'camera { cylinder 0.5 location 0 }' \
     'cyl0.pov:1:19: error: cylinder camera type must be 1, 2, 3 or 4'
-scene_error sph_h 'camera { spherical angle -10 }' \
+first_line_error sph_h 'camera { spherical angle -10 }' \
     'sph_h.pov:1:26: error: camera horizontal angle must not be negative'
-scene_error sph_v 'camera { spherical angle 10, -10 }' \
+first_line_error sph_v 'camera { spherical angle 10, -10 }' \
     'sph_v.pov:1:30: error: camera vertical angle must not be negative'
-scene_error sph_old '#version 3.1;
+first_line_error sph_old '#version 3.1;
 camera { spherical }' \
     'sph_old.pov:2:10: error: the spherical camera needs #version 3.5 or later'
-scene_error neg 'camera { fisheye angle -5 }' \
+first_line_error neg 'camera { fisheye angle -5 }' \
     'neg.pov:1:18: error: camera angle must not be negative'
-scene_error persp 'camera { angle 180 }' \
+first_line_error persp 'camera { angle 180 }' \
     'persp.pov:1:10: error: camera angle must be smaller than 180 degrees'
-scene_error persp_old '#version 3.1;
+first_line_error persp_old '#version 3.1;
 camera { angle 190 }' \
     'persp_old.pov:2:10: error: camera angle must be smaller than 180 degrees'
-scene_error late 'camera { location <0,0,-5> fisheye }' \
+first_line_error late 'camera { location <0,0,-5> fisheye }' \
     "late.pov:1:28: error: the camera type ('fisheye') must come before the other camera items"
-scene_error mesh 'camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } }' \
+first_line_error mesh 'camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } }' \
     "mesh.pov:1:10: error: 'mesh_camera' camera is not supported yet"
 
 # the other types take angles of 180 and more (#version 3.7 and 3.1)

@@ -5,21 +5,6 @@
 # 1 and 3 threads (H43, render/focal_blur.c).
 . "${srcdir:-.}/tests/cli/lib.sh"
 
-# scene_error NAME 'scene text' 'exact error line': exit 1, that first line, nothing rendered
-scene_error() {
-    printf '%s\nsphere { 0, 1 }\n' "$2" > "$1.pov"
-    run "$1.pov" +W16 +H12 -o "$1.png"
-    expect_status 1 "$1"
-    if [ "$(head -n 1 err.txt)" = "$3" ]; then ok; else
-        bad "$1: first line differs"
-        echo "  expected: $3"
-        echo "  got:      $(head -n 1 err.txt)"
-    fi
-    if [ "$(tail -n 1 err.txt)" = "prt: 1 error(s), nothing rendered" ]; then ok; else
-        bad "$1: last line '$(tail -n 1 err.txt)'"; fi
-    expect_no_file "$1.png" "$1"
-}
-
 # scene_warn NAME 'scene text' 'exact warning line': renders (exit 0), that first line on
 # stderr, no other warning; '' for none at all
 scene_warn() {
@@ -36,18 +21,18 @@ scene_warn() {
     expect_file "$1.png" "$1" 16 12
 }
 
-scene_error zero 'camera { aperture 1 blur_samples 0 }' \
+first_line_error zero 'camera { aperture 1 blur_samples 0 }' \
     'zero.pov:1:34: error: blur_samples must be at least 1'
-scene_error frac 'camera { aperture 1 blur_samples 0.5 }' \
+first_line_error frac 'camera { aperture 1 blur_samples 0.5 }' \
     'frac.pov:1:34: error: blur_samples must be at least 1'
-scene_error neg_old '#version 3.1;
+first_line_error neg_old '#version 3.1;
 camera { aperture 1 blur_samples -3 }' \
     'neg_old.pov:2:34: error: blur_samples must be at least 1'
-scene_error huge 'camera { aperture 1 blur_samples 1e7 }' \
+first_line_error huge 'camera { aperture 1 blur_samples 1e7 }' \
     'huge.pov:1:34: error: blur_samples 1e+07 is too large (at most 999999)'
-scene_error huge_max 'camera { aperture 1 blur_samples 4, 2e6 }' \
+first_line_error huge_max 'camera { aperture 1 blur_samples 4, 2e6 }' \
     'huge_max.pov:1:37: error: blur_samples 2e+06 is too large (at most 999999)'
-scene_error minmax 'camera { aperture 1 blur_samples 20, 10 }' \
+first_line_error minmax 'camera { aperture 1 blur_samples 20, 10 }' \
     'minmax.pov:1:38: error: blur_samples minimum 20 is larger than the maximum 10'
 
 scene_warn conf 'camera { aperture 0.2 blur_samples 4 confidence 1 }' \

@@ -7,42 +7,27 @@
 
 hdr='camera { location <0, 1, -5> look_at <0, 1, 0> } light_source { <2, 5, -5> rgb 1 } sphere { <0, 1, 0>, 1 pigment { rgb 1 } }'
 
-# fog_case NAME STATUS 'first line of stderr' 'line 2 of the scene' (an empty text: no message)
-fog_case() {
-    printf '%s\n%s\n' "$hdr" "$4" >"$1.pov"
-    run "$1.pov" +W8 +H6 -o "$1.png"
-    expect_status "$2" "$1"
-    first=$(head -n 1 err.txt)
-    if [ -z "$3" ]; then first=$(grep -e ': warning: ' -e ': error: ' err.txt | head -n 1); fi
-    if [ "$first" = "$3" ]; then ok; else
-        bad "$1: first line of stderr differs"
-        echo "  expected: $3"
-        echo "  got:      $first"
-    fi
-    if [ "$2" -eq 0 ]; then expect_file "$1.png" "$1"; else expect_no_file "$1.png" "$1"; fi
-}
-
-fog_case unknown_kw 1 "unknown_kw.pov:2:26: error: unexpected 'phong' in fog" \
+scene_case unknown_kw 1 "unknown_kw.pov:2:26: error: unexpected 'phong' in fog" \
     'fog { distance 4 rgb 0.8 phong 1 }'
-fog_case negative 1 "negative.pov:2:1: error: fog distance -4 is negative: it must be greater than 0" \
+scene_case negative 1 "negative.pov:2:1: error: fog distance -4 is negative: it must be greater than 0" \
     'fog { distance -4 rgb 0.8 }'
-fog_case zero_up 1 "zero_up.pov:2:1: error: fog up vector is <0, 0, 0>: it must have a direction" \
+scene_case zero_up 1 "zero_up.pov:2:1: error: fog up vector is <0, 0, 0>: it must have a direction" \
     'fog { fog_type 2 fog_alt 1 distance 4 rgb 0.8 up 0 }'
-fog_case not_a_fog 1 "not_a_fog.pov:2:36: error: expected a fog identifier, not object" \
+scene_case not_a_fog 1 "not_a_fog.pov:2:36: error: expected a fog identifier, not object" \
     '#declare S = sphere { 0, 1 } fog { S distance 4 }'
-fog_case bad_type 0 "bad_type.pov:2:16: warning: unknown fog_type 3 (1 constant, 2 ground): rendered as constant fog" \
+scene_case bad_type 0 "bad_type.pov:2:16: warning: unknown fog_type 3 (1 constant, 2 ground): rendered as constant fog" \
     'fog { fog_type 3 distance 4 rgb 0.8 }'
-fog_case bare_float 0 "bare_float.pov:2:7: warning: should use the distance keyword" \
+scene_case bare_float 0 "bare_float.pov:2:7: warning: should use the distance keyword" \
     'fog { 4 rgb 0.8 }'
-fog_case translate 0 "translate.pov:2:26: warning: a fog's up vector can't be translated: translate ignored" \
+scene_case translate 0 "translate.pov:2:26: warning: a fog's up vector can't be translated: translate ignored" \
     'fog { distance 4 rgb 0.8 translate y }'
-fog_case no_distance 0 "no_distance.pov:2:1: warning: fog without a distance has no effect" \
+scene_case no_distance 0 "no_distance.pov:2:1: warning: fog without a distance has no effect" \
     'fog { rgb 0.8 }'
-fog_case ground_no_alt 0 "ground_no_alt.pov:2:1: warning: ground fog without fog_alt (0): no fog above fog_offset" \
+scene_case ground_no_alt 0 "ground_no_alt.pov:2:1: warning: ground fog without fog_alt (0): no fog above fog_offset" \
     'fog { fog_type 2 distance 4 rgb 0.8 }'
 
 # a declared fog is a value: used twice, modified by the second use, no message
-fog_case declared 0 "" \
+scene_case declared 0 "" \
     '#declare F = fog { distance 4 rgb 0.8 } fog { F } fog { F fog_type 2 fog_alt 0.5 }'
 
 finish

@@ -113,3 +113,66 @@ need_oiiotool() {
         exit 77
     fi
 }
+
+# ---- located-message checks shared by the *_errors.sh scripts ----
+
+# hdr_scene NAME BODY: NAME.pov is the script's $hdr line, then BODY on line 2
+hdr_scene() { printf '%s\n%s\n' "$hdr" "$2" >"$1.pov"; }
+
+# expect_line TEXT DESC: one line of stderr is exactly TEXT
+expect_line() {
+    if grep -qxF -- "$1" err.txt; then ok; else
+        bad "$2: no line '$1' in:"; sed 's/^/    /' err.txt; fi
+}
+
+# fails NAME 'message' BODY: exit status 1 with that located error (and no image)
+fails() {
+    hdr_scene "$1" "$3"
+    run "$1.pov" +W8 +H6 -q -o "$1.png"
+    expect_status 1 "$1"
+    expect_line "$1.pov:$2" "$1"
+    expect_no_file "$1.png" "$1"
+}
+
+# renders NAME 'warning or empty' BODY: exit status 0, an image, and the warning if given
+renders() {
+    hdr_scene "$1" "$3"
+    run "$1.pov" +W8 +H6 -o "$1.png"
+    expect_status 0 "$1"
+    expect_file "$1.png" "$1"
+    if [ -n "$2" ]; then expect_line "$1.pov:$2" "$1"
+    elif grep -q 'warning' err.txt; then bad "$1: unexpected warning: $(grep warning err.txt)"
+    else ok; fi
+}
+
+# scene_case NAME STATUS 'FIRST MESSAGE' BODY: $hdr then BODY; exit status STATUS; the first
+# line of stderr is FIRST MESSAGE (empty: no warning or error at all); an image only on 0
+scene_case() {
+    hdr_scene "$1" "$4"
+    run "$1.pov" +W8 +H6 -o "$1.png"
+    expect_status "$2" "$1"
+    first=$(head -n 1 err.txt)
+    if [ -z "$3" ]; then first=$(grep -e ': warning: ' -e ': error: ' err.txt | head -n 1); fi
+    if [ "$first" = "$3" ]; then ok; else
+        bad "$1: first line of stderr differs"
+        echo "  expected: $3"
+        echo "  got:      $first"
+    fi
+    if [ "$2" -eq 0 ]; then expect_file "$1.png" "$1"; else expect_no_file "$1.png" "$1"; fi
+}
+
+# first_line_error NAME 'LINE 1' 'first line of stderr': a scene of LINE 1 and a sphere fails
+# with exactly that first line and the error count last, and writes no image
+first_line_error() {
+    printf '%s\nsphere { 0, 1 }\n' "$2" > "$1.pov"
+    run "$1.pov" +W16 +H12 -o "$1.png"
+    expect_status 1 "$1"
+    if [ "$(head -n 1 err.txt)" = "$3" ]; then ok; else
+        bad "$1: first line differs"
+        echo "  expected: $3"
+        echo "  got:      $(head -n 1 err.txt)"
+    fi
+    if [ "$(tail -n 1 err.txt)" = "prt: 1 error(s), nothing rendered" ]; then ok; else
+        bad "$1: last line '$(tail -n 1 err.txt)'"; fi
+    expect_no_file "$1.png" "$1"
+}

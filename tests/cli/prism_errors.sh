@@ -7,35 +7,6 @@
 
 hdr='camera { location <0,3,-4> look_at 0 } light_source { <1,4,-3> rgb 1 }'
 
-# scene NAME BODY: NAME.pov is the header line, then BODY on line 2
-scene() { printf '%s\n%s\n' "$hdr" "$2" >"$1.pov"; }
-
-# expect_line TEXT DESC: one line of stderr is exactly TEXT
-expect_line() {
-    if grep -qxF -- "$1" err.txt; then ok; else
-        bad "$2: no line '$1' in:"; sed 's/^/    /' err.txt; fi
-}
-
-# fails NAME 'message' BODY: exit status 1 with that located error (and no image)
-fails() {
-    scene "$1" "$3"
-    run "$1.pov" +W8 +H6 -q -o "$1.png"
-    expect_status 1 "$1"
-    expect_line "$1.pov:$2" "$1"
-    expect_no_file "$1.png" "$1"
-}
-
-# renders NAME 'warning or empty' BODY: exit status 0, an image, and the warning if given
-renders() {
-    scene "$1" "$3"
-    run "$1.pov" +W8 +H6 -o "$1.png"
-    expect_status 0 "$1"
-    expect_file "$1.png" "$1"
-    if [ -n "$2" ]; then expect_line "$1.pov:$2" "$1"
-    elif grep -q 'warning' err.txt; then bad "$1: unexpected warning: $(grep warning err.txt)"
-    else ok; fi
-}
-
 # ---- counts (POV-Ray's texts) ----
 fails lin_few '2:15: error: Prism with linear splines must have at least three points.' \
     'prism { 0, 1, 2, <0,0>, <1,0> }'
@@ -64,7 +35,7 @@ renders bez_unclosed '2:1: warning: Prism not closed. Ignoring it.' \
 # quadratic and cubic: POV-Ray warns, then its segment walk runs out of points
 fails quad_unclosed '2:1: error: Too few points in prism.' \
     'prism { quadratic_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0.5,2> }'
-scene quad_unclosed_w 'prism { quadratic_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0.5,2> }'
+hdr_scene quad_unclosed_w 'prism { quadratic_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0.5,2> }'
 run quad_unclosed_w.pov +W8 +H6 -o quad_unclosed_w.png
 expect_line 'quad_unclosed_w.pov:2:1: warning: Prism not closed. Ignoring it.' quad_unclosed_w
 fails cubic_unclosed '2:1: error: Too few points in prism.' \
