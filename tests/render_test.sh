@@ -90,9 +90,19 @@ echo "scene: $scene"
 echo "options: $opts"
 echo "command: $prt compare $scene $opts --min-psnr $min_psnr --max-off $max_off --diff $diff --keep $keep"
 # shellcheck disable=SC2086  # options are meant to split into words
-result=$("$prt" compare "$scene" $opts --min-psnr "$min_psnr" --max-off "$max_off" \
-         --diff "$diff" --keep "$keep" 2>"$keep/compare.stderr")
-rc=$?
+compare() {
+    result=$("$prt" compare "$scene" $opts --min-psnr "$min_psnr" --max-off "$max_off" \
+             --diff "$diff" --keep "$keep" 2>"$keep/compare.stderr")
+    rc=$?
+}
+compare
+# POV-Ray 3.7 gives up when its render threads start slowly on a loaded machine ("Timed out
+# waiting for worker thread startup"): that is povray not running, not a difference, so the
+# comparison is made once more (the metrics and thresholds are unchanged)
+if [ "$rc" -ne 0 ] && grep -q 'Timed out waiting for worker thread startup' "$keep/compare.stderr"; then
+    echo "note: povray timed out starting its threads; comparing once more"
+    compare
+fi
 printf '%s\n' "$result"
 if [ -s "$keep/compare.stderr" ]; then
     echo "--- stderr ---"
